@@ -1,0 +1,55 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.18)
+project(belt_sorter VERSION 0.1.0 DESCRIPTION "Optical belt sorter with predictive tracking" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(SORTER_BUILD_PLUGIN "Build the LIGGGHTS launcher and fix styles (needs libliggghts-dev, MPI)" ON)
+option(SORTER_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SORTER_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+# Our own targets get strict warnings; third-party headers (LIGGGHTS, Eigen) are included as SYSTEM.
+function(sorter_target_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+endfunction()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+
+if(SORTER_BUILD_PLUGIN)
+  # Debian's libliggghts-dev does not pull in mpi.h, and the C++ bindings are not wanted.
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  # LIGGGHTS ships neither a CMake package nor a pkg-config file.
+  find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts
+            DOC "Directory holding LIGGGHTS' lammps.h (Debian: /usr/include/liggghts)")
+  find_library(LIGGGHTS_LIBRARY liggghts DOC "LIGGGHTS shared library (Debian: libliggghts.so)")
+  if(NOT LIGGGHTS_INCLUDE_DIR OR NOT LIGGGHTS_LIBRARY)
+    message(FATAL_ERROR "LIGGGHTS not found (lammps.h: ${LIGGGHTS_INCLUDE_DIR}, library: ${LIGGGHTS_LIBRARY}). "
+                        "Install Debian's liggghts and libliggghts-dev (scripts/setup does), "
+                        "or configure with -DSORTER_BUILD_PLUGIN=OFF to build the tracker alone.")
+  endif()
+  add_library(LIGGGHTS::LIGGGHTS UNKNOWN IMPORTED)
+  set_target_properties(LIGGGHTS::LIGGGHTS PROPERTIES
+    IMPORTED_LOCATION "${LIGGGHTS_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LIGGGHTS_INCLUDE_DIR}"
+    INTERFACE_COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX;MPICH_SKIP_MPICXX"
+    INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+endif()
+
+add_subdirectory(tracker)
+if(SORTER_BUILD_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/liggghts-plugin/CMakeLists.txt)
+  add_subdirectory(liggghts-plugin)
+endif()
+
+if(SORTER_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  add_subdirectory(tests)
+endif()

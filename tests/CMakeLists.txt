@@ -1,0 +1,25 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+include(Catch)
+
+# One Catch2 main for every unit-test executable.
+add_library(sorter_catch_main STATIC catch_main.cpp)
+target_link_libraries(sorter_catch_main PUBLIC Catch2::Catch2)
+
+# sorter_add_catch_test(NAME SOURCES... LIBS ...) builds a test executable and registers its cases.
+function(sorter_add_catch_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE sorter_catch_main ${ARG_LIBS})
+  sorter_target_warnings(${name})
+  set(labels unit)
+  if(ARG_LABELS)
+    set(labels ${ARG_LABELS})
+  endif()
+  catch_discover_tests(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
+foreach(area exchange tracker plugin openfoam cases)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
