@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The coupling protocol of DESIGN §5: one directory, files published under the lock rule,
+// the DEM and the tracker advancing in lock-step, frame by frame.
+#pragma once
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <boost/filesystem/path.hpp>
+
+#include "sorter/exchange/frame_file.h"
+#include "sorter/exchange/nozzle_file.h"
+
+namespace sorter::exchange {
+
+/// An exchange file could not be created, written or read.
+class ExchangeError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The other side did not publish the awaited file in time.
+class ExchangeTimeout : public ExchangeError {
+public:
+  ExchangeTimeout(const boost::filesystem::path& awaited, double seconds, const std::string& hint);
+  const std::string& awaited() const noexcept { return awaited_; }
+
+private:
+  std::string awaited_;
+};
+
+struct ExchangeOptions {
+  std::chrono::duration<double> timeout{60.0};  ///< how long to wait for the other side
+  std::chrono::microseconds poll_interval{200};  ///< first polling period; grows to 5 ms while idle
+  int valve_count = default_valve_count;        ///< for validating nozzle commands
+};
+
+class ExchangeDirectory {
+public:
+  static constexpr const char* end_marker = "end";
+
+  explicit ExchangeDirectory(boost::filesystem::path directory, ExchangeOptions options = {});
+
+  const boost::filesystem::path& path() const noexcept { return directory_; }
+  const ExchangeOptions& options() const noexcept { return options_; }
+
+  // --- the lock rule -------------------------------------------------------------------
+  /// Creates NAME.lock exclusively, writes and closes NAME, removes NAME.lock.
+  /// Refuses to rewrite an existing NAME.
+  void publish(const std::string& name, std::string_view content) const;
+  /// NAME exists and, checked after that, NAME.lock does not.
+  bool is_published(const std::string& name) const;
+  /// Waits until NAME is published and returns its content; throws ExchangeTimeout.
+  /// `hint` completes the timeout message ("is the tracker running?").
+  std::string wait_and_read(const std::string& name, const std::string& hint) const;
+
+  // --- the DEM's side ------------------------------------------------------------------
+  /// Creates the directory if needed, checks it is writable and refuses one that already
+  /// holds exchange files of an earlier run.
+  void prepare_for_new_run() const;
+  void write_frame(const Frame& frame) const;
+  NozzleCommands wait_nozzle_commands(long frame) const;
+  void write_end() const;
+
+  // --- the tracker's side --------------------------------------------------------------
+  /// The next frame, or nothing once the DEM has published the end marker.
+  std::optional<Frame> wait_frame_or_end(long frame) const;
+  void write_nozzle_commands(const NozzleCommands& commands) const;
+
+private:
+  boost::filesystem::path file(const std::string& name) const { return directory_ / name; }
+  std::string read_file(const std::string& name) const;
+
+  boost::filesystem::path directory_;
+  ExchangeOptions options_;
+};
+
+}  // namespace sorter::exchange

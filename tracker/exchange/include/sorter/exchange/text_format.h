@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Strict line-oriented reading shared by the exchange file formats: every error names the
+// source and the 1-based line number and says what was expected.
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sorter::exchange {
+
+/// A file (or text) that does not follow its format; what() reads "SOURCE:LINE: message".
+class FormatError : public std::runtime_error {
+public:
+  FormatError(std::string source, std::size_t line, const std::string& message);
+  const std::string& source() const noexcept { return source_; }
+  std::size_t line() const noexcept { return line_; }
+
+private:
+  std::string source_;
+  std::size_t line_;
+};
+
+/// Walks a text line by line, splitting each into whitespace-separated fields.
+class LineReader {
+public:
+  LineReader(std::string_view text, std::string source);
+
+  /// Reads the next line; false at the end of the text. Blank lines are not skipped.
+  bool next();
+  std::size_t line_number() const noexcept { return line_number_; }
+  std::string_view line() const noexcept { return line_; }
+  const std::vector<std::string_view>& fields() const noexcept { return fields_; }
+
+  /// Fails unless only blank lines remain; `context` says after what, e.g. "after 3 lines".
+  void expect_end(const std::string& context);
+
+  /// Reads the next line and requires it to be "KEYWORD VALUE"; returns VALUE.
+  std::string_view expect_keyword_line(std::string_view keyword);
+
+  [[noreturn]] void fail(const std::string& message) const;
+
+  double finite_number(std::string_view field, const char* what) const;
+  long integer(std::string_view field, const char* what) const;
+
+private:
+  std::string_view text_;
+  std::string source_;
+  std::size_t position_ = 0;
+  std::size_t line_number_ = 0;
+  std::string_view line_;
+  std::vector<std::string_view> fields_;
+};
+
+/// Formats with the C locale, independent of the process locale.
+std::string format_fixed(double value, int decimals);
+
+}  // namespace sorter::exchange

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/exchange/exchange_directory.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <boost/filesystem/operations.hpp>
+
+#include "sorter/exchange/text_format.h"
+
+namespace sorter::exchange {
+
+namespace fs = boost::filesystem;
+
+namespace {
+
+bool path_exists(const fs::path& p) {
+  struct stat info {};
+  return ::stat(p.c_str(), &info) == 0;
+}
+
+std::string system_error_text(const char* action, const fs::path& p) {
+  return std::string("cannot ") + action + " " + p.string() + ": " + std::strerror(errno);
+}
+
+void write_all(int fd, std::string_view content, const fs::path& p) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw ExchangeError(system_error_text("write", p));
+    }
+    content.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+bool is_exchange_file(const std::string& name) {
+  const auto starts_with = [&](const char* prefix) { return name.rfind(prefix, 0) == 0; };
+  return starts_with("frame_") || starts_with("nozzles_") || name == ExchangeDirectory::end_marker;
+}
+
+// Polls `ready` with a period that starts short (lock-step partners answer within
+// microseconds) and grows while idle (a large DEM scene takes seconds per frame).
+template <class Ready>
+bool poll_until(Ready ready, const ExchangeOptions& options) {
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(options.timeout);
+  auto period = options.poll_interval;
+  constexpr auto longest_period = std::chrono::microseconds(5000);
+  while (!ready()) {
+    if (clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(period);
+    period = std::min(longest_period, period + period / 8 + std::chrono::microseconds(1));
+  }
+  return true;
+}
+
+}  // namespace
+
+ExchangeTimeout::ExchangeTimeout(const fs::path& awaited, double seconds, const std::string& hint)
+    : ExchangeError("timed out after " + std::to_string(seconds) + " s waiting for " + awaited.string() +
+                    (hint.empty() ? std::string() : " (" + hint + ")")),
+      awaited_(awaited.string()) {}
+
+ExchangeDirectory::ExchangeDirectory(fs::path directory, ExchangeOptions options)
+    : directory_(std::move(directory)), options_(options) {
+  if (!(options_.timeout.count() > 0.0)) throw std::invalid_argument("exchange timeout must be positive");
+}
+
+void ExchangeDirectory::publish(const std::string& name, std::string_view content) const {
+  const fs::path lock = file(name + ".lock");
+  const fs::path target = file(name);
+  const int lock_fd = ::open(lock.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (lock_fd < 0) {
+    if (errno == EEXIST) throw ExchangeError(lock.string() + " already exists: another writer is using this directory");
+    throw ExchangeError(system_error_text("create", lock) + " (is the exchange directory writable?)");
+  }
+  ::close(lock_fd);
+
+  const int fd = ::open(target.c_str(), O_CREAT | O_EXCL | O_WRONLY | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    const std::string message = errno == EEXIST ? target.string() + " already exists: exchange files are never rewritten"
+                                                : system_error_text("create", target);
+    ::unlink(lock.c_str());
+    throw ExchangeError(message);
+  }
+  try {
+    write_all(fd, content, target);
+  } catch (...) {
+    ::close(fd);
+    throw;  // the lock stays: a reader never sees the half-written file as published
+  }
+  if (::close(fd) != 0) throw ExchangeError(system_error_text("close", target));
+  if (::unlink(lock.c_str()) != 0) throw ExchangeError(system_error_text("remove", lock));
+}
+
+bool ExchangeDirectory::is_published(const std::string& name) const {
+  // Order matters: the writer creates the lock before the file and removes it after closing.
+  return path_exists(file(name)) && !path_exists(file(name + ".lock"));
+}
+
+std::string ExchangeDirectory::read_file(const std::string& name) const {
+  std::ifstream in(file(name).string(), std::ios::binary);
+  if (!in) throw ExchangeError(system_error_text("read", file(name)));
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+std::string ExchangeDirectory::wait_and_read(const std::string& name, const std::string& hint) const {
+  if (!poll_until([&] { return is_published(name); }, options_)) {
+    throw ExchangeTimeout(file(name), options_.timeout.count(), hint);
+  }
+  return read_file(name);
+}
+
+void ExchangeDirectory::prepare_for_new_run() const {
+  boost::system::error_code error;
+  fs::create_directories(directory_, error);
+  if (error) throw ExchangeError("cannot create exchange directory " + directory_.string() + ": " + error.message());
+  if (::access(directory_.c_str(), W_OK | X_OK) != 0) {
+    throw ExchangeError(system_error_text("write into exchange directory", directory_));
+  }
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    const std::string name = entry.path().filename().string();
+    if (is_exchange_file(name)) {
+      throw ExchangeError("exchange directory " + directory_.string() + " already holds " + name +
+                          " from an earlier run: give every run a fresh directory");
+    }
+  }
+}
+
+void ExchangeDirectory::write_frame(const Frame& frame) const {
+  publish(frame_file_name(frame.index), format_frame(frame));
+}
+
+NozzleCommands ExchangeDirectory::wait_nozzle_commands(long frame) const {
+  const std::string name = nozzle_file_name(frame);
+  const std::string text = wait_and_read(name, "is sorter-tracker serve running on " + directory_.string() + "?");
+  NozzleCommands commands = parse_nozzle_commands(text, file(name).string(), options_.valve_count);
+  if (commands.frame != frame) {
+    throw FormatError(file(name).string(), 1, "expected 'frame " + std::to_string(frame) + "', found 'frame " +
+                                                  std::to_string(commands.frame) + "'");
+  }
+  return commands;
+}
+
+void ExchangeDirectory::write_end() const { publish(end_marker, "end\n"); }
+
+std::optional<Frame> ExchangeDirectory::wait_frame_or_end(long frame) const {
+  const std::string name = frame_file_name(frame);
+  bool ended = false;
+  const bool ready = poll_until(
+      [&] {
+        if (is_published(name)) return true;
+        // The DEM publishes the end only after its last frame was answered.
+        ended = is_published(end_marker) && !is_published(name);
+        return ended;
+      },
+      options_);
+  if (!ready) throw ExchangeTimeout(file(name), options_.timeout.count(), "is the DEM still running?");
+  if (ended) return std::nullopt;
+  Frame result = parse_frame(read_file(name), file(name).string());
+  if (result.index != frame) {
+    throw FormatError(file(name).string(), 1, "expected 'frame " + std::to_string(frame) + "', found 'frame " +
+                                                  std::to_string(result.index) + "'");
+  }
+  return result;
+}
+
+void ExchangeDirectory::write_nozzle_commands(const NozzleCommands& commands) const {
+  publish(nozzle_file_name(commands.frame), format_nozzle_commands(commands));
+}
+
+}  // namespace sorter::exchange

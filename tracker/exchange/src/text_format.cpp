@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/exchange/text_format.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace sorter::exchange {
+
+namespace {
+
+std::string quoted(std::string_view text) {
+  constexpr std::size_t shown = 60;
+  std::string out = "'";
+  out.append(text.substr(0, shown));
+  if (text.size() > shown) out += "...";
+  out += "'";
+  return out;
+}
+
+}  // namespace
+
+FormatError::FormatError(std::string source, std::size_t line, const std::string& message)
+    : std::runtime_error(source + ":" + std::to_string(line) + ": " + message),
+      source_(std::move(source)),
+      line_(line) {}
+
+LineReader::LineReader(std::string_view text, std::string source)
+    : text_(text), source_(std::move(source)) {}
+
+bool LineReader::next() {
+  if (position_ >= text_.size()) return false;
+  const std::size_t end = text_.find('\n', position_);
+  const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
+  line_ = text_.substr(position_, stop - position_);
+  if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
+  position_ = stop + 1;
+  ++line_number_;
+
+  fields_.clear();
+  std::size_t i = 0;
+  while (i < line_.size()) {
+    while (i < line_.size() && (line_[i] == ' ' || line_[i] == '\t')) ++i;
+    std::size_t j = i;
+    while (j < line_.size() && line_[j] != ' ' && line_[j] != '\t') ++j;
+    if (j > i) fields_.push_back(line_.substr(i, j - i));
+    i = j;
+  }
+  return true;
+}
+
+void LineReader::expect_end(const std::string& context) {
+  while (next()) {
+    if (!fields_.empty()) fail("expected the end of the file " + context + ", found " + quoted(line_));
+  }
+}
+
+std::string_view LineReader::expect_keyword_line(std::string_view keyword) {
+  const std::string expected = "'" + std::string(keyword) + " <value>'";
+  if (!next()) {
+    ++line_number_;
+    fail("expected " + expected + ", found the end of the file");
+  }
+  if (fields_.size() != 2 || fields_[0] != keyword) fail("expected " + expected + ", found " + quoted(line_));
+  return fields_[1];
+}
+
+void LineReader::fail(const std::string& message) const { throw FormatError(source_, line_number_, message); }
+
+double LineReader::finite_number(std::string_view field, const char* what) const {
+  double value = 0.0;
+  const char* first = field.data();
+  const char* last = field.data() + field.size();
+  if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last || !std::isfinite(value)) {
+    fail(std::string("expected ") + what + " (a finite number), found " + quoted(field));
+  }
+  return value;
+}
+
+long LineReader::integer(std::string_view field, const char* what) const {
+  long value = 0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (error != std::errc() || end != field.data() + field.size()) {
+    fail(std::string("expected ") + what + " (an integer), found " + quoted(field));
+  }
+  return value;
+}
+
+std::string format_fixed(double value, int decimals) {
+  if (!std::isfinite(value)) throw std::invalid_argument("format_fixed: refusing to write a non-finite number");
+  char buffer[128];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (error != std::errc()) throw std::invalid_argument("format_fixed: number too large to write");
+  return std::string(buffer, end);
+}
+
+}  // namespace sorter::exchange
