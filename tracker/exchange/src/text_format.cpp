@@ -28,7 +28,14 @@ LineReader::LineReader(std::string_view text, std::string source)
     : text_(text), source_(std::move(source)) {}
 
 bool LineReader::next() {
-  if (position_ >= text_.size()) return false;
+  if (position_ >= text_.size()) {
+    // Past the last line, errors point at the line that is missing.
+    if (!at_end_) ++line_number_;
+    at_end_ = true;
+    line_ = {};
+    fields_.clear();
+    return false;
+  }
   const std::size_t end = text_.find('\n', position_);
   const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
   line_ = text_.substr(position_, stop - position_);
@@ -56,10 +63,7 @@ void LineReader::expect_end(const std::string& context) {
 
 std::string_view LineReader::expect_keyword_line(std::string_view keyword) {
   const std::string expected = "'" + std::string(keyword) + " <value>'";
-  if (!next()) {
-    ++line_number_;
-    fail("expected " + expected + ", found the end of the file");
-  }
+  if (!next()) fail("expected " + expected + ", found the end of the file");
   if (fields_.size() != 2 || fields_[0] != keyword) fail("expected " + expected + ", found " + quoted(line_));
   return fields_[1];
 }

@@ -28,7 +28,8 @@ class LineReader {
 public:
   LineReader(std::string_view text, std::string source);
 
-  /// Reads the next line; false at the end of the text. Blank lines are not skipped.
+  /// Reads the next line; false at the end of the text, after which line_number() is that of
+  /// the missing line. Blank lines are not skipped.
   bool next();
   std::size_t line_number() const noexcept { return line_number_; }
   std::string_view line() const noexcept { return line_; }
@@ -50,6 +51,7 @@ private:
   std::string source_;
   std::size_t position_ = 0;
   std::size_t line_number_ = 0;
+  bool at_end_ = false;
   std::string_view line_;
   std::vector<std::string_view> fields_;
 };

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include <boost/filesystem.hpp>
+
+#include "sorter/exchange/exchange_directory.h"
+#include "sorter/exchange/text_format.h"
+
+using namespace sorter::exchange;
+namespace fs = boost::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct TemporaryDirectory {
+  fs::path path = fs::temp_directory_path() / fs::unique_path("sorter-exchange-%%%%-%%%%");
+  TemporaryDirectory() { fs::create_directories(path); }
+  ~TemporaryDirectory() { fs::remove_all(path); }
+};
+
+void touch(const fs::path& p, const std::string& content = "") { std::ofstream(p.string()) << content; }
+
+ExchangeOptions quick(double seconds) {
+  ExchangeOptions options;
+  options.timeout = std::chrono::duration<double>(seconds);
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("publish follows the lock rule and never rewrites", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path);
+  CHECK_FALSE(x.is_published("a"));
+  x.publish("a", "hello\n");
+  CHECK(x.is_published("a"));
+  CHECK_FALSE(fs::exists(d.path / "a.lock"));
+  CHECK(x.wait_and_read("a", "") == "hello\n");
+  CHECK_THROWS_WITH(x.publish("a", "again"), Contains("never rewritten"));
+  CHECK_FALSE(fs::exists(d.path / "a.lock"));  // a refused publish leaves no lock behind
+}
+
+TEST_CASE("a file whose lock still exists is not published", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(0.05));
+  touch(d.path / "b.lock");
+  touch(d.path / "b", "half wri");
+  CHECK_FALSE(x.is_published("b"));
+  CHECK_THROWS_AS(x.wait_and_read("b", ""), ExchangeTimeout);
+  CHECK_THROWS_WITH(x.publish("b", "x"), Contains("another writer"));
+}
+
+TEST_CASE("waiting gives up after the timeout naming the file and a hint", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(0.1));
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    x.wait_nozzle_commands(3);
+    FAIL("no timeout");
+  } catch (const ExchangeTimeout& e) {
+    CHECK(e.awaited() == (d.path / "nozzles_00000003.txt").string());
+    CHECK_THAT(e.what(), Contains("nozzles_00000003.txt"));
+    CHECK_THAT(e.what(), Contains("sorter-tracker serve"));
+  }
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  CHECK(waited >= 0.1);
+  CHECK(waited < 1.0);
+}
+
+TEST_CASE("a wait returns as soon as the other side publishes", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(5.0));
+  std::thread writer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    NozzleCommands c;
+    c.frame = 0;
+    c.commands = {{15, 0.1, 0.2}};
+    x.write_nozzle_commands(c);
+  });
+  const NozzleCommands c = x.wait_nozzle_commands(0);
+  writer.join();
+  REQUIRE(c.commands.size() == 1);
+  CHECK(c.commands[0].valve == 15);
+}
+
+TEST_CASE("the tracker side sees frames in order and then the end", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(1.0));
+  Frame f;
+  f.index = 0;
+  f.time = 0.5;
+  f.detections = {{-0.01, 0.0, 1}};
+  x.write_frame(f);
+  const auto first = x.wait_frame_or_end(0);
+  REQUIRE(first.has_value());
+  CHECK(first->time == 0.5);
+  x.write_end();
+  CHECK_FALSE(x.wait_frame_or_end(1).has_value());
+}
+
+TEST_CASE("a file whose header disagrees with its name is refused", "[exchange][errors]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(1.0));
+  x.publish(nozzle_file_name(4), "frame 5\ncount 0\n");
+  CHECK_THROWS_WITH(x.wait_nozzle_commands(4), Contains("nozzles_00000004.txt:1: expected 'frame 4'"));
+  x.publish(nozzle_file_name(6), "frame 6\ncount 1\n16 0 1\n");
+  CHECK_THROWS_AS(x.wait_nozzle_commands(6), FormatError);
+}
+
+TEST_CASE("a new run refuses a directory that already holds exchange files", "[exchange][errors]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory fresh(d.path / "new" / "nested");
+  CHECK_NOTHROW(fresh.prepare_for_new_run());
+  CHECK(fs::is_directory(d.path / "new" / "nested"));
+
+  touch(d.path / "notes.txt");
+  const ExchangeDirectory x(d.path);
+  CHECK_NOTHROW(x.prepare_for_new_run());
+  touch(d.path / "frame_00000000.txt");
+  CHECK_THROWS_WITH(x.prepare_for_new_run(), Contains("already holds frame_00000000.txt"));
+}
+
+TEST_CASE("an exchange directory that cannot be created is a clear error", "[exchange][errors]") {
+  TemporaryDirectory d;
+  touch(d.path / "plain-file");
+  const ExchangeDirectory x(d.path / "plain-file" / "exchange");
+  CHECK_THROWS_WITH(x.prepare_for_new_run(), Contains("cannot create exchange directory"));
+  CHECK_THROWS_WITH(x.publish("frame_00000000.txt", "x"), Contains("cannot create"));
+}
