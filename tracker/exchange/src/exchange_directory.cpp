@@ -63,6 +63,14 @@ bool poll_until(Ready ready, const ExchangeOptions& options) {
   return true;
 }
 
+// A file's header must carry the number in its name: anything else is a stale or foreign file.
+void require_frame_number(long expected, long found, const fs::path& p) {
+  if (found != expected) {
+    throw FormatError(p.string(), 1,
+                      "expected 'frame " + std::to_string(expected) + "', found 'frame " + std::to_string(found) + "'");
+  }
+}
+
 }  // namespace
 
 ExchangeTimeout::ExchangeTimeout(const fs::path& awaited, double seconds, const std::string& hint)
@@ -146,10 +154,7 @@ NozzleCommands ExchangeDirectory::wait_nozzle_commands(long frame) const {
   const std::string name = nozzle_file_name(frame);
   const std::string text = wait_and_read(name, "is sorter-tracker serve running on " + directory_.string() + "?");
   NozzleCommands commands = parse_nozzle_commands(text, file(name).string(), options_.valve_count);
-  if (commands.frame != frame) {
-    throw FormatError(file(name).string(), 1, "expected 'frame " + std::to_string(frame) + "', found 'frame " +
-                                                  std::to_string(commands.frame) + "'");
-  }
+  require_frame_number(frame, commands.frame, file(name));
   return commands;
 }
 
@@ -169,10 +174,7 @@ std::optional<Frame> ExchangeDirectory::wait_frame_or_end(long frame) const {
   if (!ready) throw ExchangeTimeout(file(name), options_.timeout.count(), "is the DEM still running?");
   if (ended) return std::nullopt;
   Frame result = parse_frame(read_file(name), file(name).string());
-  if (result.index != frame) {
-    throw FormatError(file(name).string(), 1, "expected 'frame " + std::to_string(frame) + "', found 'frame " +
-                                                  std::to_string(result.index) + "'");
-  }
+  require_frame_number(frame, result.index, file(name));
   return result;
 }
 
