@@ -1,0 +1,167 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Deviations of the three prediction models at the nozzle bar and the sorting quality
+(DESIGN §4 and §7). Deviation = actual - predicted: time in ms, y in mm."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .tables import InputError, read_table
+
+CROSSING_COLUMNS = ("id", "color", "dim", "plane", "direction", "t", "y", "vx", "vy")
+TRACKER_COLUMNS = ("track", "color", "t_bar", "y_bar", "last_frame", "last_row")
+TRUTH_COLUMNS = ("frame", "row", "id")
+
+
+@dataclass(frozen=True)
+class Crossing:
+    t: float
+    y: float
+    vx: float
+    vy: float
+    color: int
+
+
+def first_crossings(path, plane_x, tolerance=1e-9):
+    """id -> the first forward (+x) crossing of the plane x = plane_x in a sorter/crossings CSV."""
+    found = {}
+    for row in read_table(path, CROSSING_COLUMNS, numeric=("plane", "direction", "t", "y", "vx", "vy")):
+        if row["dim"] != "x" or abs(row["plane"] - plane_x) > tolerance or row["direction"] <= 0:
+            continue
+        body = int(row["id"])
+        if body not in found or row["t"] < found[body].t:
+            found[body] = Crossing(row["t"], row["y"], row["vx"], row["vy"], int(row["color"]))
+    return found
+
+
+def mean_belt_end_speed(belt_end):
+    """v_pr of the line-scan model: the mean x velocity at the belt end over all particles."""
+    if not belt_end:
+        raise InputError("no belt-end crossings: cannot form the line-scan speed v_pr")
+    return float(np.mean([c.vx for c in belt_end.values()]))
+
+
+def line_scan_predictions(belt_end, v_pr, bar_x, belt_end_x=0.0):
+    """DESIGN §4: t = t0 + (bar - belt end) / v_pr, y = y0."""
+    return {body: (c.t + (bar_x - belt_end_x) / v_pr, c.y) for body, c in belt_end.items()}
+
+
+def ideal_cv_predictions(belt_end, bar_x, belt_end_x=0.0):
+    """DESIGN §4: each particle's own velocity at the belt end, straight on."""
+    out = {}
+    for body, c in belt_end.items():
+        if c.vx <= 0.0:
+            continue  # a body that crossed backwards never reaches the bar on a straight line
+        flight = (bar_x - belt_end_x) / c.vx
+        out[body] = (c.t + flight, c.y + c.vy * flight)
+    return out
+
+
+def tracker_predictions(predictions_path, truth_path):
+    """Tracker predictions keyed by the particle that made each track's last measurement.
+    Returns (id -> [(t_bar, y_bar), ...], number of predictions that could not be attributed)."""
+    truth = {}
+    for row in read_table(truth_path, TRUTH_COLUMNS):
+        truth[(int(row["frame"]), int(row["row"]))] = int(row["id"])
+    by_body = {}
+    unattributed = 0
+    for row in read_table(predictions_path, TRACKER_COLUMNS, numeric=("t_bar", "y_bar")):
+        key = (int(row["last_frame"]), int(row["last_row"]))
+        if key not in truth:
+            unattributed += 1
+            continue
+        by_body.setdefault(truth[key], []).append((row["t_bar"], row["y_bar"]))
+    return by_body, unattributed
+
+
+@dataclass
+class Deviations:
+    ids: np.ndarray
+    time_ms: np.ndarray
+    y_mm: np.ndarray
+    predicted: int        # particles with a prediction
+    without_truth: int    # predicted particles that never crossed the bar (lost, or blown away)
+    repeated: int         # extra predictions for a particle already predicted (a broken track)
+
+
+def deviations(predictions, truth):
+    """predictions: id -> (t, y) or id -> [(t, y), ...]; truth: id -> Crossing at the bar.
+    Every prediction of a particle is scored: a track that broke into two counts twice."""
+    ids, dt, dy = [], [], []
+    without_truth = repeated = 0
+    for body, value in sorted(predictions.items()):
+        values = value if isinstance(value, list) else [value]
+        repeated += len(values) - 1
+        if body not in truth:
+            without_truth += 1
+            continue
+        actual = truth[body]
+        for t, y in values:
+            ids.append(body)
+            dt.append((actual.t - t) * 1e3)
+            dy.append((actual.y - y) * 1e3)
+    return Deviations(np.array(ids, dtype=int), np.array(dt), np.array(dy), len(predictions), without_truth, repeated)
+
+
+@dataclass(frozen=True)
+class BoxStats:
+    n: int
+    median: float
+    q1: float
+    q3: float
+    whisker_low: float
+    whisker_high: float
+    outliers: int
+
+    @property
+    def iqr(self):
+        return self.q3 - self.q1
+
+
+def box_stats(values):
+    """The paper's box plot: median, quartiles, whiskers to the last point within 1.5 IQR."""
+    v = np.sort(np.asarray(values, dtype=float))
+    if v.size == 0:
+        raise InputError("no deviations to summarise: no particle has both a prediction and a bar crossing")
+    q1, median, q3 = np.percentile(v, [25.0, 50.0, 75.0])
+    low_fence, high_fence = q1 - 1.5 * (q3 - q1), q3 + 1.5 * (q3 - q1)
+    inside = v[(v >= low_fence) & (v <= high_fence)]
+    return BoxStats(int(v.size), float(median), float(q1), float(q3), float(inside[0]), float(inside[-1]),
+                    int(v.size - inside.size))
+
+
+SEPARATION_COLUMNS = ("id", "color", "compartment")
+
+
+@dataclass(frozen=True)
+class SortingQuality:
+    red: int
+    blue: int
+    red_rejected: int
+    blue_rejected: int
+    unaccounted: int  # bodies in neither compartment (still on the machine at the end)
+
+    @property
+    def correctly_ejected(self):
+        """% of red (reject-class) particles in the reject compartment."""
+        return 100.0 * self.red_rejected / self.red if self.red else float("nan")
+
+    @property
+    def falsely_ejected(self):
+        """% of blue particles in the reject compartment (by-catch)."""
+        return 100.0 * self.blue_rejected / self.blue if self.blue else float("nan")
+
+
+def sorting_quality(separation_path, reject_color=1):
+    red = blue = red_rejected = blue_rejected = unaccounted = 0
+    for row in read_table(separation_path, SEPARATION_COLUMNS):
+        compartment = row["compartment"]
+        if compartment not in ("accept", "reject"):
+            unaccounted += 1
+            continue
+        is_red = int(row["color"]) == reject_color
+        rejected = compartment == "reject"
+        red += is_red
+        blue += not is_red
+        red_rejected += is_red and rejected
+        blue_rejected += (not is_red) and rejected
+    return SortingQuality(red, blue, red_rejected, blue_rejected, unaccounted)

@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The evaluation scripts run with Debian's Python (numpy, matplotlib), not one earlier on PATH.
+add_test(NAME evaluate_scripts COMMAND /usr/bin/python3 -m unittest -v test_evaluate
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(evaluate_scripts PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
