@@ -4,9 +4,9 @@
 #
 # Scene tests run real LIGGGHTS through the launcher; they get these variables:
 #   SORTER_LIGGGHTS   path of the sorter-liggghts executable
-#   SORTER_MPIEXEC    mpiexec with the flags needed here (as root: --allow-run-as-root)
+#   SORTER_MPIEXEC    mpiexec (scene scripts add --allow-run-as-root when run as root)
 set(SORTER_LIGGGHTS $<TARGET_FILE:sorter-liggghts>)
-set(SORTER_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+set(SORTER_MPIEXEC ${MPIEXEC_EXECUTABLE})
 set(SORTER_PYTHON /usr/bin/python3)
 
 file(GLOB _plugin_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fix ID group sorter/crossings dim c1 [c2 ...] file FILE [reject_types T ...] [flush N]
+// Records every crossing of a body's centre of mass through the planes dim = c_k, interpolated
+// within the time step: the ground truth of DESIGN §4 (belt end x = 0, nozzle bar x = 0.075).
+#ifdef FIX_CLASS
+
+FixStyle(sorter/crossings,FixSorterCrossings)
+
+#else
+
+#ifndef LMP_FIX_SORTER_CROSSINGS_H
+#define LMP_FIX_SORTER_CROSSINGS_H
+
+#include "body_access.h"
+#include "fix.h"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixSorterCrossings : public Fix {
+ public:
+  FixSorterCrossings(class LAMMPS *, int, char **);
+  ~FixSorterCrossings() override;
+  int setmask() override;
+  void init() override;
+  void post_force(int) override;
+  void end_of_step() override;
+  void post_run() override;
+
+ private:
+  struct StepStart {  // a body in post_force: its position at the start of the step, mid-step velocity
+    int tag;
+    bool clump;
+    double x[3];
+    double v_half[3];
+  };
+
+  void flush();
+
+  BodyAccess bodies_;
+  ColourClasses colours_;
+  int dim_ = 0;
+  std::vector<double> planes_;
+  std::string filename_;
+  int flush_every_ = 1000;
+  FILE *file_ = nullptr;
+  std::vector<StepStart> step_start_;
+  std::vector<double> rows_;  // buffered crossings of this rank, kRowWidth values each
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif

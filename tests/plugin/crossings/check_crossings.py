@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Scene tests of fix sorter/crossings against independent values.
+
+belt_spheres  spheres thrown off a conveyor: the crossing of x = 0.075 must follow from the
+              recorded belt-end crossing by free flight, t = t0 + 0.075 / vx0 (within 1e-4 s)
+free_flight   spinning clumps under gravity: the centre of mass moves on an exact parabola, so
+              between the planes x = 0 and 0.03: dt = 0.03 / vx, vz2 - vz1 = -g dt,
+              z2 - z1 = vz1 dt - g dt^2 / 2 (within 3e-9, the CSV's 9 decimals; the spheres'
+              mean would miss by millimetres)
+belt_clumps   clumps thrown off a conveyor: every body crosses both planes once
+With --np 2 the scene also runs on one rank, and both CSV files must hold the same rows."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import scene_runner as sr  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+G = 9.81
+SCENES = {
+    "belt_spheres": ("in.belt_spheres", ("belt.stl",), 48, (0.0, 0.075)),
+    "belt_clumps": ("in.belt_clumps", ("belt.stl",), 12, (0.0, 0.075)),
+    "free_flight": ("in.free_flight", (), 8, (0.0, 0.03)),
+}
+
+
+def crossings_by_body(rows, planes):
+    bodies = {}
+    for row in rows:
+        sr.check(row["dim"] == "x" and row["plane"] in planes, "unexpected plane in row %s" % row)
+        bodies.setdefault(int(row["id"]), {}).setdefault(row["plane"], []).append(row)
+    return bodies
+
+
+def check_each_body_crosses_once(bodies, count, planes):
+    sr.check(len(bodies) == count, "%d bodies crossed, expected %d" % (len(bodies), count))
+    for tag, by_plane in bodies.items():
+        for plane in planes:
+            hits = by_plane.get(plane, [])
+            sr.check(len(hits) == 1 and hits[0]["direction"] == 1,
+                     "body %d: %d crossings of x = %g, expected one in +x" % (tag, len(hits), plane))
+
+
+def check_ballistic_from_belt_end(bodies):
+    worst = 0.0
+    for tag, by_plane in sorted(bodies.items()):
+        end, bar = by_plane[0.0][0], by_plane[0.075][0]
+        predicted = end["t"] + 0.075 / end["vx"]
+        error = bar["t"] - predicted
+        worst = max(worst, abs(error))
+        sr.check(abs(error) < 1e-4, "body %d reaches x = 0.075 at %.9f s, free flight from the belt end "
+                 "says %.9f s (error %.2e s)" % (tag, bar["t"], predicted, error))
+    print("largest deviation from free flight off the belt end: %.3e s (limit 1e-4 s)" % worst)
+
+
+def check_parabola(bodies):
+    worst = 0.0
+    for tag, by_plane in sorted(bodies.items()):
+        a, b = by_plane[0.0][0], by_plane[0.03][0]
+        tau = b["t"] - a["t"]
+        errors = {
+            "t": tau - 0.03 / a["vx"],
+            "vx": b["vx"] - a["vx"],
+            "vz": b["vz"] - (a["vz"] - G * tau),
+            "y": b["y"] - (a["y"] + a["vy"] * tau),
+            "z": b["z"] - (a["z"] + a["vz"] * tau - 0.5 * G * tau * tau),
+        }
+        for what, error in errors.items():
+            worst = max(worst, abs(error))
+            sr.check(abs(error) < 3e-9, "body %d: %s off the parabola by %.3e" % (tag, what, error))
+    print("largest deviation from the parabola: %.3e (limit 3e-9)" % worst)
+
+
+def main():
+    parser = sr.arguments(__doc__)
+    parser.add_argument("--scene", choices=sorted(SCENES), required=True)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args()
+    input_name, files, count, planes = SCENES[args.scene]
+
+    run_dir, _ = sr.run_scene(args, HERE, input_name, "np%d" % args.np, np=args.np, files=files)
+    csv_path = os.path.join(run_dir, "crossings.csv")
+    bodies = crossings_by_body(sr.read_csv(csv_path), planes)
+    check_each_body_crosses_once(bodies, count, planes)
+    if args.scene == "belt_spheres":
+        check_ballistic_from_belt_end(bodies)
+    if args.scene == "free_flight":
+        check_parabola(bodies)
+
+    if args.np > 1:
+        serial_dir, _ = sr.run_scene(args, HERE, input_name, "np1", np=1, files=files)
+        serial = sr.sorted_lines(os.path.join(serial_dir, "crossings.csv"))
+        parallel = sr.sorted_lines(csv_path)
+        differing = [(s, p) for s, p in zip(serial, parallel) if s != p]
+        sr.check(len(serial) == len(parallel) and not differing,
+                 "np1 and np%d differ: %d vs %d rows, first difference %s" %
+                 (args.np, len(serial), len(parallel), differing[:1]))
+        print("np1 and np%d: the same %d rows" % (args.np, len(serial) - 1))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
