@@ -28,7 +28,7 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
         shutil.copy(os.path.join(scene_dir, name), run_dir)
     command = ["nice", args.launcher, "-in", input_name, "-log", "log.liggghts"]
     for name, value in (variables or {}).items():
-        command += ["-var", name, str(value)]
+        command += ["-var", name] + ([str(v) for v in value] if isinstance(value, (list, tuple)) else [str(value)])
     env = dict(os.environ)
     if np > 1:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
