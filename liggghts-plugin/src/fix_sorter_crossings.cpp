@@ -3,13 +3,13 @@
 
 #include "fix_args.h"
 #include "gather_rows.h"
+#include "root_csv_file.h"
 
-#include "comm.h"
-#include "error.h"
 #include "update.h"
 
 #include <cstring>
 #include <map>
+#include <memory>
 #include <utility>
 
 namespace LAMMPS_NS {
@@ -28,6 +28,7 @@ enum Column { kId, kClump, kType, kColour, kPlane, kDirection, kT, kX, kY, kZ, k
 FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
     : Fix(lammps, narg, arg), bodies_(lammps) {
   FixArgs args(lmp, kStyle, narg, arg);
+  std::string filename;
   int iarg = 3;
   args.require(iarg, "dimension", "x, y or z");
   if (args.is(iarg, "x")) dim_ = 0;
@@ -41,7 +42,7 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
       args.require(iarg + 1, "file", "a file name");
-      filename_ = arg[iarg + 1];
+      filename = arg[iarg + 1];
       iarg += 2;
     } else if (args.is(iarg, "flush")) {
       const long every = args.integer(iarg + 1, "flush");
@@ -54,19 +55,13 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
       args.unknown_keyword(iarg);
     }
   }
-  if (filename_.empty()) args.fail("expects the keyword 'file FILE'");
+  if (filename.empty()) args.fail("expects the keyword 'file FILE'");
 
-  if (comm->me == 0) {
-    file_ = std::fopen(filename_.c_str(), "w");
-    if (!file_) error->one(FLERR, (std::string("Fix sorter/crossings: cannot open ") + filename_ + " for writing").c_str());
-    std::fprintf(file_, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz\n");
-    std::fflush(file_);
-  }
+  file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
 }
 
 FixSorterCrossings::~FixSorterCrossings() {
   flush();  // collective: every rank deletes its fixes (unfix, clear, end of input)
-  if (file_) std::fclose(file_);
 }
 
 int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
@@ -147,16 +142,17 @@ void FixSorterCrossings::post_run() { flush(); }
 void FixSorterCrossings::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  if (comm->me != 0 || all.empty()) return;
+  FILE *out = file_->stream();
+  if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kT, kClump, kId, kPlane});
   static const char dims[] = "xyz";
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(file_, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
+    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
                  row[kClump], row[kType], row[kColour], dims[dim_], planes_[static_cast<std::size_t>(row[kPlane])],
                  row[kDirection], row[kT], row[kX], row[kY], row[kZ], row[kVx], row[kVy], row[kVz]);
   }
-  std::fflush(file_);
+  std::fflush(out);
 }
 
 }  // namespace LAMMPS_NS

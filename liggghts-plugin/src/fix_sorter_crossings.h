@@ -13,9 +13,9 @@ FixStyle(sorter/crossings,FixSorterCrossings)
 
 #include "body_access.h"
 #include "fix.h"
+#include "root_csv_file.h"
 
-#include <cstdio>
-#include <string>
+#include <memory>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -44,9 +44,8 @@ class FixSorterCrossings : public Fix {
   ColourClasses colours_;
   int dim_ = 0;
   std::vector<double> planes_;
-  std::string filename_;
   int flush_every_ = 1000;
-  FILE *file_ = nullptr;
+  std::unique_ptr<RootCsvFile> file_;
   std::vector<StepStart> step_start_;
   std::vector<double> rows_;  // buffered crossings of this rank, kRowWidth values each
 };

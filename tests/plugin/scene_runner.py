@@ -18,7 +18,8 @@ def arguments(description):
 
 
 def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False):
-    """Copies the input and `files` from scene_dir into workdir/run_name and runs the launcher there.
+    """Copies the input and `files` (relative to scene_dir, or absolute) into workdir/run_name and runs
+    the launcher there.
     Returns (run directory, combined screen output). Fails the test if the run fails (or succeeds
     when expect_failure)."""
     run_dir = os.path.join(args.workdir, run_name)
@@ -33,8 +34,10 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
     if np > 1:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    # errors="replace": LIGGGHTS-PUBLIC 3.8.0 adds a "tip of the day" to one error in ten, from freed
+    # memory in Debian's build (Error::all), so the screen output is not always valid UTF-8.
     result = subprocess.run(command, cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            universal_newlines=True, timeout=300)
+                            encoding="utf-8", errors="replace", timeout=300)
     failed = result.returncode != 0
     if failed != expect_failure:
         sys.stdout.write(result.stdout[-4000:])

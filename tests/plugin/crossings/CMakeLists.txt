@@ -9,3 +9,8 @@ foreach(scene belt_spheres free_flight belt_clumps)
     set_tests_properties(${name} PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
   endforeach()
 endforeach()
+
+add_test(NAME plugin.crossings.bad_input
+         COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_crossings.py --scene bad_input
+                 --launcher ${SORTER_LIGGGHTS} --workdir ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(plugin.crossings.bad_input PROPERTIES LABELS "plugin;scene" TIMEOUT 120)

@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scene tests of fix sorter/crossings against independent values.
 
-belt_spheres  spheres thrown off a conveyor: the crossing of x = 0.075 must follow from the
+belt_spheres  spheres thrown off a conveyor (the example of the style): the crossing of x = 0.075 must follow from the
               recorded belt-end crossing by free flight, t = t0 + 0.075 / vx0 (within 1e-4 s)
 free_flight   spinning clumps under gravity: the centre of mass moves on an exact parabola, so
               between the planes x = 0 and 0.03: dt = 0.03 / vx, vz2 - vz1 = -g dt,
               z2 - z1 = vz1 dt - g dt^2 / 2 (within 3e-9, the CSV's 9 decimals; the spheres'
               mean would miss by millimetres)
 belt_clumps   clumps thrown off a conveyor: every body crosses both planes once
+bad_input     wrong arguments stop with an error that names the style and the mistake
 With --np 2 the scene also runs on one rank, and both CSV files must hold the same rows."""
 import os
 import sys
@@ -17,11 +18,14 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import scene_runner as sr  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+EXAMPLE = os.path.join(HERE, "..", "..", "..", "liggghts-plugin", "examples", "crossings")
+BELT = os.path.join(EXAMPLE, "belt.stl")
 G = 9.81
+# scene: directory, input, other files, number of bodies, planes
 SCENES = {
-    "belt_spheres": ("in.belt_spheres", ("belt.stl",), 48, (0.0, 0.075)),
-    "belt_clumps": ("in.belt_clumps", ("belt.stl",), 12, (0.0, 0.075)),
-    "free_flight": ("in.free_flight", (), 8, (0.0, 0.03)),
+    "belt_spheres": (EXAMPLE, "in.crossings", ("belt.stl",), 48, (0.0, 0.075)),
+    "belt_clumps": (HERE, "in.belt_clumps", (BELT,), 12, (0.0, 0.075)),
+    "free_flight": (HERE, "in.free_flight", (), 8, (0.0, 0.03)),
 }
 
 
@@ -72,14 +76,42 @@ def check_parabola(bodies):
     print("largest deviation from the parabola: %.3e (limit 3e-9)" % worst)
 
 
+BAD_ARGUMENTS = (
+    ("y", "expects at least one plane coordinate after the dimension"),
+    ("w 0.0 file a.csv", "expects the dimension x, y or z, got 'w'"),
+    ("x 0.0 file", "file expects a file name, got nothing"),
+    ("x 0.0", "expects the keyword 'file FILE'"),
+    ("x 0.0 file a.csv flush 0", "flush expects a number of steps >= 1"),
+    ("x 0.0 file a.csv flush often", "flush expects an integer, got 'often'"),
+    ("x 0.0 file a.csv reject_types 3", "reject_types: atom type '3' is not in 1..1"),
+    ("x 0.0 file a.csv reject_types", "reject_types expects at least one atom type (integer), got nothing"),
+    ("x 0.0 file a.csv colour 2", "unknown keyword 'colour'"),
+    ("x 0.0 file no/such/dir/a.csv", "cannot write no/such/dir/a.csv: No such file or directory"),
+)
+
+
+def check_bad_input(args):
+    for i, (arguments, expected) in enumerate(BAD_ARGUMENTS):
+        _, screen = sr.run_scene(args, HERE, "in.bad_arguments", "bad%d" % i, variables={"arguments": arguments},
+                                 expect_failure=True)
+        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
+        sr.check(len(errors) == 1 and ("Fix sorter/crossings: " + expected) in errors[0],
+                 "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
+        print("%-36s -> %s" % (arguments, errors[0]))
+
+
 def main():
     parser = sr.arguments(__doc__)
-    parser.add_argument("--scene", choices=sorted(SCENES), required=True)
+    parser.add_argument("--scene", choices=sorted(SCENES) + ["bad_input"], required=True)
     parser.add_argument("--np", type=int, default=1)
     args = parser.parse_args()
-    input_name, files, count, planes = SCENES[args.scene]
+    if args.scene == "bad_input":
+        check_bad_input(args)
+        print("PASS")
+        return
+    scene_dir, input_name, files, count, planes = SCENES[args.scene]
 
-    run_dir, _ = sr.run_scene(args, HERE, input_name, "np%d" % args.np, np=args.np, files=files)
+    run_dir, _ = sr.run_scene(args, scene_dir, input_name, "np%d" % args.np, np=args.np, files=files)
     csv_path = os.path.join(run_dir, "crossings.csv")
     bodies = crossings_by_body(sr.read_csv(csv_path), planes)
     check_each_body_crosses_once(bodies, count, planes)
@@ -89,7 +121,7 @@ def main():
         check_parabola(bodies)
 
     if args.np > 1:
-        serial_dir, _ = sr.run_scene(args, HERE, input_name, "np1", np=1, files=files)
+        serial_dir, _ = sr.run_scene(args, scene_dir, input_name, "np1", np=1, files=files)
         serial = sr.sorted_lines(os.path.join(serial_dir, "crossings.csv"))
         parallel = sr.sorted_lines(csv_path)
         differing = [(s, p) for s, p in zip(serial, parallel) if s != p]

@@ -22,7 +22,7 @@ OUR_STYLES = ("sorter/crossings",)
 
 def run(command, cwd, env=None):
     return subprocess.run(command, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          universal_newlines=True, timeout=120)
+                          encoding="utf-8", errors="replace", timeout=120)
 
 
 def fresh_dir(args, name):
