@@ -7,10 +7,8 @@
 
 #include "update.h"
 
-#include <cstring>
-#include <map>
 #include <memory>
-#include <utility>
+#include <string>
 
 namespace LAMMPS_NS {
 
@@ -69,71 +67,30 @@ int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
 void FixSorterCrossings::init() { bodies_.init(); }
 
 void FixSorterCrossings::post_force(int) {
-  // Positions are at t + dt here and velocities at t + dt/2, so the Verlet step started at
-  // x - dt v exactly (for fix nve/sphere and fix multisphere alike).
   bodies_.update();
-  const double dt = update->dt;
-  step_start_.resize(bodies_.size());
-  for (int i = 0; i < bodies_.size(); ++i) {
-    const BodyState &b = bodies_[i];
-    StepStart &s = step_start_[i];
-    s.tag = b.tag;
-    s.clump = b.clump;
-    for (int k = 0; k < 3; ++k) {
-      s.x[k] = b.x[k] - dt * b.v[k];
-      s.v_half[k] = b.v[k];
-    }
-  }
+  step_.start_step(bodies_, update->dt);
 }
 
 void FixSorterCrossings::end_of_step() {
   bodies_.update();
-  const double dt = update->dt;
-  const double t1 = update->get_cur_time();
-
-  // Bodies keep their order between post_force and end_of_step (no exchange in between); look
-  // up by tag only if that ever fails.
-  std::map<std::pair<bool, int>, int> by_tag;
-  auto start_of = [&](int i) -> const StepStart * {
-    const BodyState &b = bodies_[i];
-    if (i < static_cast<int>(step_start_.size()) && step_start_[i].tag == b.tag && step_start_[i].clump == b.clump)
-      return &step_start_[i];
-    if (by_tag.empty())
-      for (int j = 0; j < static_cast<int>(step_start_.size()); ++j) by_tag[{step_start_[j].clump, step_start_[j].tag}] = j;
-    const auto it = by_tag.find({b.clump, b.tag});
-    return it == by_tag.end() ? nullptr : &step_start_[it->second];
-  };
-
-  for (int i = 0; i < bodies_.size(); ++i) {
-    const BodyState &b = bodies_[i];
-    if (!(b.mask & groupbit)) continue;
-    const StepStart *s = start_of(i);
-    if (!s) continue;  // inserted during this step
-    for (int p = 0; p < static_cast<int>(planes_.size()); ++p) {
-      const double before = s->x[dim_] - planes_[p];
-      const double after = b.x[dim_] - planes_[p];
-      if ((before < 0.0) == (after < 0.0)) continue;
-      // Linear in the step (error of order |a| dt^2); the velocity at the step's start follows
-      // from the mid-step and end velocities for a uniform acceleration within the step.
-      const double f = before / (before - after);
-      double row[kRowWidth];
-      row[kId] = b.tag;
-      row[kClump] = b.clump ? 1 : 0;
-      row[kType] = b.type;
-      row[kColour] = colours_.colour_class(b.type);
-      row[kPlane] = p;
-      row[kDirection] = after >= 0.0 ? 1 : -1;
-      row[kT] = t1 - (1.0 - f) * dt;
-      for (int k = 0; k < 3; ++k) {
-        const double v0 = 2.0 * s->v_half[k] - b.v[k];
-        row[kX + k] = s->x[k] + f * (b.x[k] - s->x[k]);
-        row[kVx + k] = v0 + f * (b.v[k] - v0);
-      }
-      row[kX + dim_] = planes_[p];
-      rows_.insert(rows_.end(), row, row + kRowWidth);
+  std::vector<PlaneCrossing> found;
+  step_.find(bodies_, groupbit, dim_, planes_, update->get_cur_time(), found);
+  for (const PlaneCrossing &c : found) {
+    const BodyState &b = bodies_[c.body];
+    double row[kRowWidth];
+    row[kId] = b.tag;
+    row[kClump] = b.clump ? 1 : 0;
+    row[kType] = b.type;
+    row[kColour] = colours_.colour_class(b.type);
+    row[kPlane] = c.plane;
+    row[kDirection] = c.direction;
+    row[kT] = c.t;
+    for (int k = 0; k < 3; ++k) {
+      row[kX + k] = c.x[k];
+      row[kVx + k] = c.v[k];
     }
+    rows_.insert(rows_.end(), row, row + kRowWidth);
   }
-
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 

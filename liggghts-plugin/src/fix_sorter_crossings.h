@@ -14,6 +14,7 @@ FixStyle(sorter/crossings,FixSorterCrossings)
 #include "body_access.h"
 #include "fix.h"
 #include "root_csv_file.h"
+#include "step_crossings.h"
 
 #include <memory>
 #include <vector>
@@ -31,13 +32,6 @@ class FixSorterCrossings : public Fix {
   void post_run() override;
 
  private:
-  struct StepStart {  // a body in post_force: its position at the start of the step, mid-step velocity
-    int tag;
-    bool clump;
-    double x[3];
-    double v_half[3];
-  };
-
   void flush();
 
   BodyAccess bodies_;
@@ -46,7 +40,7 @@ class FixSorterCrossings : public Fix {
   std::vector<double> planes_;
   int flush_every_ = 1000;
   std::unique_ptr<RootCsvFile> file_;
-  std::vector<StepStart> step_start_;
+  StepCrossings step_;
   std::vector<double> rows_;  // buffered crossings of this rank, kRowWidth values each
 };
 
