@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fix ID group sorter/predict linescan V | idealcv  file FILE [actuator FIX-ID] [keyword value ...]
+// The line-scan and ideal constant-velocity predictors of DESIGN §4: at a body's belt-end
+// crossing, predict when and where it meets the nozzle bar, and for a reject-colour body open
+// its valve around that time through a ValveActuator (sorter/nozzlebar).
+#ifdef FIX_CLASS
+
+FixStyle(sorter/predict,FixSorterPredict)
+
+#else
+
+#ifndef LMP_FIX_SORTER_PREDICT_H
+#define LMP_FIX_SORTER_PREDICT_H
+
+#include "body_access.h"
+#include "fix.h"
+#include "root_csv_file.h"
+#include "step_crossings.h"
+
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ValveActuator;
+
+class FixSorterPredict : public Fix {
+ public:
+  FixSorterPredict(class LAMMPS *, int, char **);
+  ~FixSorterPredict() override;
+  int setmask() override;
+  void init() override;
+  void post_force(int) override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int) override;
+
+  // Bodies (clump?, tag) whose valve this rank opened; sorter/separation gathers them.
+  const std::set<std::pair<bool, int>> &targeted() const { return targeted_; }
+
+ private:
+  enum class Model { LineScan, IdealCV };
+  void predict(const BodyState &body, double t0, const double *x0, const double *v0);
+  int nozzle_at(double y) const;
+  void flush();
+
+  Model model_ = Model::IdealCV;
+  double linescan_speed_ = 0.0;  // v_pr [m/s]
+  double belt_end_x_ = 0.0;
+  double bar_x_ = 0.075;
+  double duration_ = 0.005;      // valve activation d [s]
+  std::string actuator_id_;
+  ValveActuator *actuator_ = nullptr;
+  int nozzles_ = 16;             // valve strips for the nozzle column without an actuator
+  double nozzle_y_lo_ = -0.09;
+  double nozzle_y_hi_ = 0.09;
+  int flush_every_ = 1000;
+
+  BodyAccess bodies_;
+  ColourClasses colours_;
+  StepCrossings step_;
+  std::unique_ptr<RootCsvFile> file_;
+  std::vector<double> rows_;
+  std::set<std::pair<bool, int>> targeted_;
+  double counts_[2] = {0.0, 0.0};  // predictions, openings scheduled (this rank)
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
