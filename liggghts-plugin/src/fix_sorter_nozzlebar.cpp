@@ -1,0 +1,513 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "fix_sorter_nozzlebar.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_multisphere.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "update.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <tuple>
+
+using namespace LAMMPS_NS;
+using sorter::drag::Shape;
+using sorter::jet::Vec3;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr const char *kStyle = "Fix sorter/nozzlebar";
+constexpr int kVectorSize = 8;
+
+// Force shares of a body's spheres whose sum is 1 and whose weighted centroid is the centre of
+// mass, so that the body force sum_i w_i F acts through it (zero torque). Starts from volume
+// shares v_i and corrects them least-squares (weight 1/v_i): w_i = v_i (1 + lambda.(r_i - rbar)),
+// C lambda = -rbar with C the volume-weighted covariance of the sphere centres. Directions in
+// which the spheres do not spread (a straight rod) cannot move the centroid and are regularised
+// away; their residual lever arm is the distance of xcm from the spheres' line.
+void torque_free_weights(const std::vector<Vec3> &r, const std::vector<double> &radius, std::vector<double> &w) {
+  const std::size_t n = r.size();
+  w.assign(n, 1.0);
+  if (n == 1) return;
+  double volume = 0.0;
+  for (double ri : radius) volume += ri * ri * ri;
+  Vec3 rbar{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    w[i] = radius[i] * radius[i] * radius[i] / volume;
+    for (int d = 0; d < 3; ++d) rbar[d] += w[i] * r[i][d];
+  }
+  double c[3][3] = {{0.0}};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) c[a][b] += w[i] * (r[i][a] - rbar[a]) * (r[i][b] - rbar[b]);
+  const double trace = c[0][0] + c[1][1] + c[2][2];
+  if (!(trace > 0.0)) return;  // all spheres at one point: the volume shares are all there is
+  for (int a = 0; a < 3; ++a) c[a][a] += 1e-9 * trace;
+  // Solve C lambda = -rbar by Cramer's rule (C is symmetric positive definite).
+  const auto det3 = [](const double m[3][3]) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double det = det3(c);
+  Vec3 lambda{};
+  for (int col = 0; col < 3; ++col) {
+    double m[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) m[a][b] = b == col ? -rbar[a] : c[a][b];
+    lambda[col] = det3(m) / det;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = 1.0;
+    for (int d = 0; d < 3; ++d) s += lambda[d] * (r[i][d] - rbar[d]);
+    w[i] *= s;
+  }
+}
+
+}  // namespace
+
+FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
+    : Fix(instance, narg, arg), schedule_(1), last_force_time_(-HUGE_VAL), bodies_(instance) {
+  sorter::jet::BarPlacement placement;
+  placement.axis = {0.0, 1.0, 0.0};
+  placement.pitch = 0.18 / 16.0;
+  placement.valves = 16;
+  bool have_origin = false, have_direction = false;
+  std::vector<sorter::jet::Opening> static_openings;
+  std::vector<std::string> schedule_files;
+
+  const auto need = [&](int iarg, int count) {
+    if (iarg + count >= narg)
+      fail(std::string("keyword '") + arg[iarg] + "' needs " + std::to_string(count) + " value(s)");
+  };
+  const auto number = [&](const char *keyword, const char *text) {
+    char *end = nullptr;
+    errno = 0;
+    const double value = std::strtod(text, &end);
+    if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
+      fail(std::string("keyword '") + keyword + "' expects a finite number, got '" + text + "'");
+    return value;
+  };
+  const auto integer = [&](const char *keyword, const char *text) {
+    char *end = nullptr;
+    errno = 0;
+    const long value = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno != 0 || value < -1000000 || value > 1000000)
+      fail(std::string("keyword '") + keyword + "' expects an integer, got '" + text + "'");
+    return static_cast<int>(value);
+  };
+  const auto unit_vector = [&](const char *keyword, char **values) {
+    Vec3 v{number(keyword, values[0]), number(keyword, values[1]), number(keyword, values[2])};
+    const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(norm > 0.0)) fail(std::string("keyword '") + keyword + "' needs a non-zero vector");
+    for (double &c : v) c /= norm;
+    return v;
+  };
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "field") {
+      need(iarg, 1);
+      field_path_ = arg[iarg + 1];
+      iarg += 2;
+    } else if (key == "origin") {
+      need(iarg, 3);
+      for (int d = 0; d < 3; ++d) placement.origin[d] = number("origin", arg[iarg + 1 + d]);
+      have_origin = true;
+      iarg += 4;
+    } else if (key == "direction") {
+      need(iarg, 3);
+      placement.direction = unit_vector("direction", arg + iarg + 1);
+      have_direction = true;
+      iarg += 4;
+    } else if (key == "axis") {
+      need(iarg, 3);
+      placement.axis = unit_vector("axis", arg + iarg + 1);
+      iarg += 4;
+    } else if (key == "pitch") {
+      need(iarg, 1);
+      placement.pitch = number("pitch", arg[iarg + 1]);
+      if (!(placement.pitch > 0.0)) fail("keyword 'pitch' expects a positive distance [m]");
+      iarg += 2;
+    } else if (key == "valves") {
+      need(iarg, 1);
+      placement.valves = integer("valves", arg[iarg + 1]);
+      if (placement.valves < 1) fail("keyword 'valves' expects at least 1 valve");
+      iarg += 2;
+    } else if (key == "overlap") {
+      need(iarg, 1);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "sum") placement.overlap = sorter::jet::Overlap::sum;
+      else if (mode == "largest") placement.overlap = sorter::jet::Overlap::largest;
+      else fail("keyword 'overlap' expects 'sum' or 'largest', got '" + mode + "'");
+      iarg += 2;
+    } else if (key == "fluid") {
+      need(iarg, 2);
+      fluid_.density = number("fluid", arg[iarg + 1]);
+      fluid_.viscosity = number("fluid", arg[iarg + 2]);
+      if (!(fluid_.density > 0.0) || !(fluid_.viscosity > 0.0))
+        fail("keyword 'fluid' expects a positive density [kg/m3] and viscosity [kg/(m s)]");
+      iarg += 3;
+    } else if (key == "voidfraction") {
+      need(iarg, 1);
+      voidfraction_ = number("voidfraction", arg[iarg + 1]);
+      if (!(voidfraction_ > 0.0 && voidfraction_ <= 1.0)) fail("keyword 'voidfraction' expects a value in (0, 1]");
+      iarg += 2;
+    } else if (key == "shape") {
+      parse_shape(narg, arg, iarg);
+    } else if (key == "open") {
+      need(iarg, 3);
+      static_openings.push_back({integer("open", arg[iarg + 1]), number("open", arg[iarg + 2]), number("open", arg[iarg + 3])});
+      iarg += 4;
+    } else if (key == "schedule") {
+      need(iarg, 1);
+      schedule_files.emplace_back(arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      fail("unknown keyword '" + key + "' (expected field, origin, direction, axis, pitch, valves, overlap, fluid, "
+           "voidfraction, shape, open or schedule)");
+    }
+  }
+  if (field_path_.empty()) fail("keyword 'field FILE' is required");
+  if (!have_origin) fail("keyword 'origin x y z' is required (the start of the bar)");
+  if (!have_direction) fail("keyword 'direction sx sy sz' is required (the jet axis)");
+
+  try {
+    bar_ = std::make_unique<sorter::jet::JetBar>(sorter::jet::JetField::read_geometry(field_path_), placement);
+  } catch (const std::exception &e) {
+    fail(e.what());
+  }
+  schedule_ = sorter::jet::ValveSchedule(placement.valves);
+  for (const auto &file : schedule_files) {
+    try {
+      const auto openings = sorter::jet::read_schedule(file, placement.valves);
+      static_openings.insert(static_openings.end(), openings.begin(), openings.end());
+    } catch (const std::exception &e) {
+      fail(std::string("schedule: ") + e.what());
+    }
+  }
+  for (const auto &o : static_openings) {
+    try {
+      schedule_.add(o, -HUGE_VAL);
+    } catch (const std::exception &e) {
+      fail("open " + std::to_string(o.valve) + ": " + e.what());
+    }
+  }
+  open_.assign(static_cast<std::size_t>(placement.valves), 0);
+
+  vector_flag = 1;
+  size_vector = kVectorSize;
+  global_freq = 1;
+  extvector = 0;
+  comm_reverse = 3;
+}
+
+FixSorterNozzlebar::~FixSorterNozzlebar() = default;
+
+void FixSorterNozzlebar::fail(const std::string &message) const {
+  error->all(FLERR, (std::string(kStyle) + ": " + message).c_str());
+  std::abort();  // not reached: Error::all ends the run
+}
+
+// shape type T d phi phi_perp | shape template K d phi phi_perp; d = 'volume' takes the body's own.
+void FixSorterNozzlebar::parse_shape(int narg, char **arg, int &iarg) {
+  if (iarg + 5 >= narg) fail("keyword 'shape' expects 'type T d phi phi_perp' or 'template K d phi phi_perp'");
+  const std::string kind = arg[iarg + 1];
+  if (kind != "type" && kind != "template")
+    fail("keyword 'shape' expects 'type' or 'template' first, got '" + kind + "'");
+  char *end = nullptr;
+  const long number = std::strtol(arg[iarg + 2], &end, 10);
+  if (end == arg[iarg + 2] || *end != '\0' || number < 1) fail("shape " + kind + ": expected a positive integer, got '" + std::string(arg[iarg + 2]) + "'");
+  if (kind == "type" && number > atom->ntypes)
+    fail("shape type " + std::to_string(number) + ": atom types are 1.." + std::to_string(atom->ntypes));
+  const auto value = [&](int k, const char *what) {
+    char *stop = nullptr;
+    const double v = std::strtod(arg[iarg + k], &stop);
+    if (stop == arg[iarg + k] || *stop != '\0' || !std::isfinite(v))
+      fail("shape " + kind + " " + std::to_string(number) + ": expected " + what + ", got '" + arg[iarg + k] + "'");
+    return v;
+  };
+  Shape shape{};
+  if (std::strcmp(arg[iarg + 3], "volume") == 0) {
+    shape.diameter = 1.0;  // validated as a placeholder, replaced by the body's own diameter
+  } else {
+    shape.diameter = value(3, "the volume-equivalent diameter [m] or 'volume'");
+  }
+  shape.sphericity = value(4, "the sphericity");
+  shape.crosswise_sphericity = value(5, "the crosswise sphericity");
+  const std::string problem = sorter::drag::validate(shape);
+  if (!problem.empty()) fail("shape " + kind + " " + std::to_string(number) + ": " + problem);
+  if (std::strcmp(arg[iarg + 3], "volume") == 0) shape.diameter = 0.0;
+  (kind == "type" ? shape_by_type_ : shape_by_template_)[static_cast<int>(number)] = shape;
+  iarg += 6;
+}
+
+int FixSorterNozzlebar::setmask() { return FixConst::POST_FORCE; }
+
+void FixSorterNozzlebar::init() {
+  bodies_.init();
+  if (FixMultisphere *ms = bodies_.multisphere()) {
+    // The fix-order trap: a per-sphere force fix after fix multisphere misses its setup sum,
+    // i.e. the first half-kick of every run.
+    int mine = -1, theirs = -1;
+    for (int i = 0; i < modify->nfix; ++i) {
+      if (modify->fix[i] == this) mine = i;
+      if (modify->fix[i] == ms) theirs = i;
+    }
+    if (theirs < mine)
+      fail("define it before fix multisphere (" + std::string(ms->id) +
+           "): otherwise its forces miss the first half step of every run");
+  }
+  if (!shape_by_template_.empty() && !bodies_.multisphere())
+    fail("'shape template' needs fix multisphere (plain spheres have no template)");
+}
+
+void FixSorterNozzlebar::setup(int) {
+  // The setup force drives only the first half-kick of the run.
+  apply_drag(0.5 * update->dt);
+}
+
+void FixSorterNozzlebar::post_force(int) {
+  // In velocity Verlet this force drives the second half-kick of this step and the first of the
+  // next: it acts over one whole dt on the half-step velocity it was computed from.
+  apply_drag(update->dt);
+}
+
+int FixSorterNozzlebar::valve_count() const { return bar_->valves(); }
+
+int FixSorterNozzlebar::valve_at(double y) const {
+  const auto &p = bar_->placement();
+  if (std::abs(p.axis[1]) < 1e-12) fail("valve_at(y) needs a bar with a component along y");
+  const double along = (y - p.origin[1]) / p.axis[1];
+  const double index = std::floor(along / p.pitch);
+  return static_cast<int>(std::min<double>(std::max(index, 0.0), p.valves - 1));
+}
+
+void FixSorterNozzlebar::schedule_opening(int valve, double t_open, double t_close) {
+  if (valve < 0 || valve >= bar_->valves()) {
+    const std::string msg = std::string(kStyle) + " " + id + ": valve " + std::to_string(valve) +
+                            " does not exist (valves 0 to " + std::to_string(bar_->valves() - 1) + ")";
+    error->one(FLERR, msg.c_str());
+  }
+  if (!std::isfinite(t_open) || !std::isfinite(t_close) || !(t_open < t_close)) {
+    const std::string msg = std::string(kStyle) + " " + id + ": valve " + std::to_string(valve) +
+                            ": an opening needs finite times with t_open < t_close";
+    error->one(FLERR, msg.c_str());
+  }
+  pending_.push_back({valve, t_open, t_close});
+}
+
+// Openings may arrive on one rank (a predictor at the owner of a body) or on all (commands
+// broadcast by the camera): gather them, drop copies, and give every rank the same schedule.
+void FixSorterNozzlebar::synchronise_openings() {
+  std::vector<sorter::jet::Opening> all;
+  if (comm->nprocs > 1) {
+    int mine = static_cast<int>(pending_.size());
+    std::vector<int> counts(static_cast<std::size_t>(comm->nprocs));
+    MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    int total = 0;
+    std::vector<int> displs(counts.size());
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      displs[r] = 3 * total;
+      total += counts[r];
+      counts[r] *= 3;
+    }
+    if (total == 0) return;
+    std::vector<double> send;
+    for (const auto &o : pending_) send.insert(send.end(), {static_cast<double>(o.valve), o.open, o.close});
+    std::vector<double> recv(static_cast<std::size_t>(3 * total));
+    MPI_Allgatherv(send.data(), 3 * mine, MPI_DOUBLE, recv.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
+    for (int k = 0; k < total; ++k)
+      all.push_back({static_cast<int>(recv[3 * k]), recv[3 * k + 1], recv[3 * k + 2]});
+    std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
+      return std::tie(a.valve, a.open, a.close) < std::tie(b.valve, b.open, b.close);
+    });
+    all.erase(std::unique(all.begin(), all.end(),
+                          [](const auto &a, const auto &b) {
+                            return a.valve == b.valve && a.open == b.open && a.close == b.close;
+                          }),
+              all.end());
+  } else {
+    if (pending_.empty()) return;
+    all.swap(pending_);
+  }
+  pending_.clear();
+  // An opening is late if a force evaluation inside it has already passed.
+  const double now = last_force_time_ + 0.5 * update->dt;
+  for (const auto &o : all) schedule_.add(o, now);
+}
+
+void FixSorterNozzlebar::load_field() {
+  try {
+    bar_->set_field(sorter::jet::JetField::read(field_path_));
+  } catch (const std::exception &e) {
+    fail(e.what());
+  }
+  if (comm->me == 0) {
+    const auto &g = bar_->placement();
+    char line[512];
+    std::snprintf(line, sizeof line, "%s %s: loaded jet field %s for %d valves at t = %.9g s\n", kStyle, id,
+                  field_path_.c_str(), g.valves, update->get_cur_time());
+    if (screen) std::fputs(line, screen);
+    if (logfile) std::fputs(line, logfile);
+  }
+}
+
+const Shape *FixSorterNozzlebar::shape_of(const BodyState &body, int clump_template) const {
+  if (body.clump) {
+    const auto t = shape_by_template_.find(clump_template);
+    if (t != shape_by_template_.end()) return &t->second;
+  }
+  const auto s = shape_by_type_.find(body.type);
+  return s == shape_by_type_.end() ? nullptr : &s->second;
+}
+
+void FixSorterNozzlebar::apply_drag(double dt_kick) {
+  const double dt = update->dt;
+  const double now = update->get_cur_time();
+  synchronise_openings();
+  last_force_time_ = now;
+  // A valve blows at the force evaluation of step n if t_open <= t_n < t_close (to 1e-6 dt).
+  valves_open_ = schedule_.open_at(now + 1e-6 * dt, open_);
+  if (valves_open_ > 0 && !bar_->has_field()) load_field();
+  bodies_in_field_ = 0;
+  force_sum_[0] = force_sum_[1] = force_sum_[2] = 0.0;
+  stiffness_ = 0.0;
+
+  // Cheap test first: does any sphere (owned or ghost) reach into the bar's bounds?
+  const auto &bounds = bar_->bounds();
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  bool near = false;
+  for (int i = 0; i < nall && !near; ++i) {
+    const double r = radius ? radius[i] : 0.0;
+    near = x[i][0] + r >= bounds[0][0] && x[i][0] - r <= bounds[1][0] && x[i][1] + r >= bounds[0][1] &&
+           x[i][1] - r <= bounds[1][1] && x[i][2] + r >= bounds[0][2] && x[i][2] - r <= bounds[1][2];
+  }
+  int ghost_forces = 0;
+  if (near) {
+    bodies_.update();
+    double **f = atom->f;
+    if (comm->nprocs > 1) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);
+    Multisphere *ms = bodies_.multisphere() ? &bodies_.multisphere()->data() : nullptr;
+    ScalarContainer<int> *templates =
+        ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
+    std::vector<sorter::jet::Sphere> spheres;
+    std::vector<Vec3> offsets;
+    std::vector<double> radii, weights;
+    for (int b = 0; b < bodies_.size(); ++b) {
+      const BodyState &body = bodies_[b];
+      if (!(body.mask & groupbit)) continue;
+      bool overlaps = true;
+      for (int d = 0; d < 3; ++d) overlaps = overlaps && body.hi[d] >= bounds[0][d] && body.lo[d] <= bounds[1][d];
+      if (!overlaps) continue;
+
+      spheres.clear();
+      offsets.clear();
+      radii.clear();
+      for (const int *s = bodies_.spheres_begin(b); s != bodies_.spheres_end(b); ++s) {
+        const int i = *s;
+        const double r = radius ? radius[i] : 0.0;
+        spheres.push_back({{x[i][0], x[i][1], x[i][2]}, r});
+        double delta[3] = {x[i][0] - body.x[0], x[i][1] - body.x[1], x[i][2] - body.x[2]};
+        domain->minimum_image(delta);
+        offsets.push_back({delta[0], delta[1], delta[2]});
+        radii.push_back(r);
+      }
+      if (spheres.empty()) continue;
+      const sorter::jet::BodySample sample = bar_->sample_body(spheres, {body.x[0], body.x[1], body.x[2]}, open_);
+      if (!sample.in_field) continue;
+
+      const int clump_template = body.clump && templates ? (*templates)(body.ms_index) : 0;
+      const Shape *given = shape_of(body, clump_template);
+      Shape shape{};
+      if (given) {
+        shape = *given;
+      } else if (!body.clump) {
+        shape = {2.0 * radii[0], 1.0, 1.0};  // a plain sphere is its own volume-equivalent sphere
+      } else {
+        const std::string msg = std::string(kStyle) + " " + id + ": a clump of atom type " + std::to_string(body.type) +
+                                " (template " + std::to_string(clump_template) +
+                                ") entered the jet field without a shape: add 'shape type " +
+                                std::to_string(body.type) + " d phi phi_perp' or 'shape template ...'";
+        error->one(FLERR, msg.c_str());
+      }
+      if (!(shape.diameter > 0.0)) {
+        const double volume = body.clump ? ms->volume(body.ms_index) : 4.0 / 3.0 * pi * radii[0] * radii[0] * radii[0];
+        shape.diameter = std::cbrt(6.0 * volume / pi);
+      }
+
+      const double slip[3] = {sample.velocity[0] - body.v[0], sample.velocity[1] - body.v[1],
+                              sample.velocity[2] - body.v[2]};
+      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+      const double beta = sorter::drag::friction_coefficient(speed, shape, fluid_, voidfraction_);
+      const double gain = beta * sorter::drag::exponential_update_factor(beta, body.mass, dt_kick);
+      const double drag[3] = {gain * slip[0], gain * slip[1], gain * slip[2]};
+      ++bodies_in_field_;
+      stiffness_ = std::max(stiffness_, beta * dt / body.mass);
+      for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
+
+      torque_free_weights(offsets, radii, weights);
+      int k = 0;
+      for (const int *s = bodies_.spheres_begin(b); s != bodies_.spheres_end(b); ++s, ++k) {
+        const int i = *s;
+        double *target = i < nlocal ? f[i] : &ghost_force_[3 * static_cast<std::size_t>(i)];
+        if (i >= nlocal) ghost_forces = 1;
+        for (int d = 0; d < 3; ++d) target[d] += weights[static_cast<std::size_t>(k)] * drag[d];
+      }
+    }
+  }
+  if (comm->nprocs > 1) {
+    // Spheres of a body owned here may be owned by a neighbour: send their shares home.
+    int any = 0;
+    MPI_Allreduce(&ghost_forces, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any) {
+      if (ghost_force_.size() < 3 * static_cast<std::size_t>(nall)) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);
+      comm->reverse_comm_fix(this);
+    }
+  }
+}
+
+int FixSorterNozzlebar::pack_reverse_comm(int n, int first, double *buf) {
+  int m = 0;
+  for (int i = first; i < first + n; ++i)
+    for (int d = 0; d < 3; ++d) buf[m++] = ghost_force_[3 * static_cast<std::size_t>(i) + d];
+  return m;
+}
+
+void FixSorterNozzlebar::unpack_reverse_comm(int n, int *list, double *buf) {
+  double **f = atom->f;
+  int m = 0;
+  for (int k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) f[list[k]][d] += buf[m++];
+}
+
+double FixSorterNozzlebar::compute_vector(int n) {
+  double local = 0.0;
+  MPI_Op op = MPI_SUM;
+  switch (n) {
+    case 0: local = static_cast<double>(bodies_in_field_); break;
+    case 1: return valves_open_;
+    case 2: return static_cast<double>(schedule_.scheduled());
+    case 3: return static_cast<double>(schedule_.late());
+    case 4: case 5: case 6: local = force_sum_[n - 4]; break;
+    case 7: local = stiffness_; op = MPI_MAX; break;
+    default: return 0.0;
+  }
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, op, world);
+  return global;
+}

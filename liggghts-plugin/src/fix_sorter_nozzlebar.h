@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fix sorter/nozzlebar: the valves of the nozzle bar. Places copies of one valve's jet field
+// along the bar, keeps each valve's open intervals (ValveActuator) and pushes the bodies inside
+// the field with the Di Felice / Hoelzer-Sommerfeld force of Pieper et al. (2018), eq. 9 to 12,
+// integrated exponentially so that stiff drag stays stable. Doc: doc/fix_sorter_nozzlebar.txt.
+#ifdef FIX_CLASS
+
+FixStyle(sorter/nozzlebar,FixSorterNozzlebar)
+
+#else
+
+#ifndef LMP_FIX_SORTER_NOZZLEBAR_H
+#define LMP_FIX_SORTER_NOZZLEBAR_H
+
+#include "body_access.h"
+#include "drag_law.h"
+#include "fix.h"
+#include "jet_field.h"
+#include "valve_actuator.h"
+#include "valve_schedule.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixSorterNozzlebar : public Fix, public ValveActuator {
+ public:
+  FixSorterNozzlebar(class LAMMPS *, int, char **);
+  ~FixSorterNozzlebar() override;
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  // ValveActuator
+  int valve_count() const override;
+  int valve_at(double y) const override;
+  void schedule_opening(int valve, double t_open, double t_close) override;
+
+ private:
+  void parse_shape(int narg, char **arg, int &iarg);
+  void apply_drag(double dt_kick);
+  void synchronise_openings();
+  void load_field();
+  const sorter::drag::Shape *shape_of(const BodyState &body, int clump_template) const;
+  [[noreturn]] void fail(const std::string &message) const;
+
+  std::string field_path_;
+  std::unique_ptr<sorter::jet::JetBar> bar_;
+  sorter::jet::ValveSchedule schedule_;
+  std::vector<sorter::jet::Opening> pending_;  // from schedule_opening(), merged at the next force
+  std::vector<unsigned char> open_;            // per valve, at the current force evaluation
+  double last_force_time_;                     // time of the latest force evaluation [s]
+
+  sorter::drag::Fluid fluid_ = sorter::drag::air;
+  double voidfraction_ = 1.0;
+  std::map<int, sorter::drag::Shape> shape_by_type_;      // diameter <= 0: body's own volume
+  std::map<int, sorter::drag::Shape> shape_by_template_;
+  BodyAccess bodies_;
+
+  std::vector<double> ghost_force_;  // per local+ghost atom, 3 components, for reverse comm
+
+  // Per force evaluation, this rank: bodies in the field, force sum [N], largest dt/tau.
+  long bodies_in_field_ = 0;
+  double force_sum_[3] = {0.0, 0.0, 0.0};
+  double stiffness_ = 0.0;
+  int valves_open_ = 0;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
