@@ -30,47 +30,59 @@ constexpr double pi = 3.14159265358979323846;
 constexpr const char *kStyle = "Fix sorter/nozzlebar";
 constexpr int kVectorSize = 8;
 
-// Force shares of a body's spheres whose sum is 1 and whose weighted centroid is the centre of
-// mass, so that the body force sum_i w_i F acts through it (zero torque). Starts from volume
-// shares v_i and corrects them least-squares (weight 1/v_i): w_i = v_i (1 + lambda.(r_i - rbar)),
-// C lambda = -rbar with C the volume-weighted covariance of the sphere centres. Directions in
-// which the spheres do not spread (a straight rod) cannot move the centroid and are regularised
-// away; their residual lever arm is the distance of xcm from the spheres' line.
-void torque_free_weights(const std::vector<Vec3> &r, const std::vector<double> &radius, std::vector<double> &w) {
+// Splits a body force F over its spheres (offsets r_i from the centre of mass) so that the shares
+// add up to F and their torque about the centre of mass is zero: the averaged jet force of the
+// paper acts through the centre of mass. Volume shares v_i F alone would leave the torque
+// T0 = (sum v_i r_i) x F, since the spheres overlap and the centre of mass (Monte-Carlo) is not
+// their volume centroid; the smallest internal couple g_i = lambda x q_i (q_i = r_i - mean r,
+// sum g_i = 0) with J lambda = -T0, J = sum(|q|^2 I - q q^T), cancels it. Only a torque about the
+// axis of a straight rod cannot be cancelled (J is singular there); it is regularised away.
+void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &radius, const double force[3],
+                        std::vector<Vec3> &shares) {
   const std::size_t n = r.size();
-  w.assign(n, 1.0);
+  shares.assign(n, Vec3{force[0], force[1], force[2]});
   if (n == 1) return;
   double volume = 0.0;
   for (double ri : radius) volume += ri * ri * ri;
-  Vec3 rbar{0.0, 0.0, 0.0};
+  Vec3 mean{0.0, 0.0, 0.0}, lever{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < n; ++i) {
-    w[i] = radius[i] * radius[i] * radius[i] / volume;
-    for (int d = 0; d < 3; ++d) rbar[d] += w[i] * r[i][d];
+    const double v = radius[i] * radius[i] * radius[i] / volume;
+    for (int d = 0; d < 3; ++d) {
+      shares[i][d] = v * force[d];
+      lever[d] += v * r[i][d];
+      mean[d] += r[i][d] / static_cast<double>(n);
+    }
   }
-  double c[3][3] = {{0.0}};
-  for (std::size_t i = 0; i < n; ++i)
+  const Vec3 t0{lever[1] * force[2] - lever[2] * force[1], lever[2] * force[0] - lever[0] * force[2],
+                lever[0] * force[1] - lever[1] * force[0]};
+  double j[3][3] = {{0.0}};
+  std::vector<Vec3> q(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) q[i][d] = r[i][d] - mean[d];
+    const double qq = q[i][0] * q[i][0] + q[i][1] * q[i][1] + q[i][2] * q[i][2];
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) c[a][b] += w[i] * (r[i][a] - rbar[a]) * (r[i][b] - rbar[b]);
-  const double trace = c[0][0] + c[1][1] + c[2][2];
-  if (!(trace > 0.0)) return;  // all spheres at one point: the volume shares are all there is
-  for (int a = 0; a < 3; ++a) c[a][a] += 1e-9 * trace;
-  // Solve C lambda = -rbar by Cramer's rule (C is symmetric positive definite).
+      for (int b = 0; b < 3; ++b) j[a][b] += (a == b ? qq : 0.0) - q[i][a] * q[i][b];
+  }
+  const double trace = j[0][0] + j[1][1] + j[2][2];
+  if (!(trace > 0.0)) return;  // all spheres at one point
+  for (int a = 0; a < 3; ++a) j[a][a] += 1e-9 * trace;
+  // Solve J lambda = -T0 by Cramer's rule (J symmetric positive definite after regularisation).
   const auto det3 = [](const double m[3][3]) {
     return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   };
-  const double det = det3(c);
+  const double det = det3(j);
   Vec3 lambda{};
   for (int col = 0; col < 3; ++col) {
     double m[3][3];
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) m[a][b] = b == col ? -rbar[a] : c[a][b];
+      for (int b = 0; b < 3; ++b) m[a][b] = b == col ? -t0[a] : j[a][b];
     lambda[col] = det3(m) / det;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    double s = 1.0;
-    for (int d = 0; d < 3; ++d) s += lambda[d] * (r[i][d] - rbar[d]);
-    w[i] *= s;
+    shares[i][0] += lambda[1] * q[i][2] - lambda[2] * q[i][1];
+    shares[i][1] += lambda[2] * q[i][0] - lambda[0] * q[i][2];
+    shares[i][2] += lambda[0] * q[i][1] - lambda[1] * q[i][0];
   }
 }
 
@@ -407,7 +419,8 @@ void FixSorterNozzlebar::apply_drag(double dt_kick) {
         ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
     std::vector<sorter::jet::Sphere> spheres;
     std::vector<Vec3> offsets;
-    std::vector<double> radii, weights;
+    std::vector<double> radii;
+    std::vector<Vec3> shares;
     for (int b = 0; b < bodies_.size(); ++b) {
       const BodyState &body = bodies_[b];
       if (!(body.mask & groupbit)) continue;
@@ -460,13 +473,13 @@ void FixSorterNozzlebar::apply_drag(double dt_kick) {
       stiffness_ = std::max(stiffness_, beta * dt / body.mass);
       for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
 
-      torque_free_weights(offsets, radii, weights);
+      torque_free_shares(offsets, radii, drag, shares);
       int k = 0;
       for (const int *s = bodies_.spheres_begin(b); s != bodies_.spheres_end(b); ++s, ++k) {
         const int i = *s;
         double *target = i < nlocal ? f[i] : &ghost_force_[3 * static_cast<std::size_t>(i)];
         if (i >= nlocal) ghost_forces = 1;
-        for (int d = 0; d < 3; ++d) target[d] += weights[static_cast<std::size_t>(k)] * drag[d];
+        for (int d = 0; d < 3; ++d) target[d] += shares[static_cast<std::size_t>(k)][d];
       }
     }
   }
