@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "fix_sorter_crossings.h"
+
+#include "fix_args.h"
+#include "gather_rows.h"
+#include "root_csv_file.h"
+
+#include "update.h"
+
+#include <memory>
+#include <string>
+
+namespace LAMMPS_NS {
+
+using namespace FixConst;
+
+namespace {
+
+constexpr const char *kStyle = "sorter/crossings";
+
+// Columns of a buffered row (and the CSV, where plane becomes the coordinate).
+enum Column { kId, kClump, kType, kColour, kPlane, kDirection, kT, kX, kY, kZ, kVx, kVy, kVz, kRowWidth };
+
+}  // namespace
+
+FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
+    : Fix(lammps, narg, arg), bodies_(lammps) {
+  FixArgs args(lmp, kStyle, narg, arg);
+  std::string filename;
+  int iarg = 3;
+  args.require(iarg, "dimension", "x, y or z");
+  if (args.is(iarg, "x")) dim_ = 0;
+  else if (args.is(iarg, "y")) dim_ = 1;
+  else if (args.is(iarg, "z")) dim_ = 2;
+  else args.fail((std::string("expects the dimension x, y or z, got '") + arg[iarg] + "'").c_str());
+  ++iarg;
+  while (iarg < narg && FixArgs::is_number(arg[iarg])) planes_.push_back(args.number(iarg++, "plane"));
+  if (planes_.empty()) args.fail("expects at least one plane coordinate after the dimension");
+
+  while (iarg < narg) {
+    if (args.is(iarg, "file")) {
+      args.require(iarg + 1, "file", "a file name");
+      filename = arg[iarg + 1];
+      iarg += 2;
+    } else if (args.is(iarg, "flush")) {
+      const long every = args.integer(iarg + 1, "flush");
+      if (every < 1) args.fail("flush expects a number of steps >= 1");
+      flush_every_ = static_cast<int>(every);
+      iarg += 2;
+    } else if (args.is(iarg, "reject_types")) {
+      iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
+    } else {
+      args.unknown_keyword(iarg);
+    }
+  }
+  if (filename.empty()) args.fail("expects the keyword 'file FILE'");
+
+  file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
+}
+
+FixSorterCrossings::~FixSorterCrossings() {
+  flush();  // collective: every rank deletes its fixes (unfix, clear, end of input)
+}
+
+int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
+
+void FixSorterCrossings::init() { bodies_.init(); }
+
+void FixSorterCrossings::post_force(int) {
+  bodies_.update();
+  step_.start_step(bodies_, update->dt);
+}
+
+void FixSorterCrossings::end_of_step() {
+  bodies_.update();
+  std::vector<PlaneCrossing> found;
+  step_.find(bodies_, groupbit, dim_, planes_, update->get_cur_time(), found);
+  for (const PlaneCrossing &c : found) {
+    const BodyState &b = bodies_[c.body];
+    double row[kRowWidth];
+    row[kId] = b.tag;
+    row[kClump] = b.clump ? 1 : 0;
+    row[kType] = b.type;
+    row[kColour] = colours_.colour_class(b.type);
+    row[kPlane] = c.plane;
+    row[kDirection] = c.direction;
+    row[kT] = c.t;
+    for (int k = 0; k < 3; ++k) {
+      row[kX + k] = c.x[k];
+      row[kVx + k] = c.v[k];
+    }
+    rows_.insert(rows_.end(), row, row + kRowWidth);
+  }
+  if (update->ntimestep % flush_every_ == 0) flush();
+}
+
+void FixSorterCrossings::post_run() { flush(); }
+
+void FixSorterCrossings::flush() {
+  std::vector<double> all = gather_rows(world, rows_);
+  rows_.clear();
+  FILE *out = file_->stream();
+  if (!out || all.empty()) return;
+  sort_rows(all, kRowWidth, {kT, kClump, kId, kPlane});
+  static const char dims[] = "xyz";
+  for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
+    const double *row = &all[r];
+    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
+                 row[kClump], row[kType], row[kColour], dims[dim_], planes_[static_cast<std::size_t>(row[kPlane])],
+                 row[kDirection], row[kT], row[kX], row[kY], row[kZ], row[kVx], row[kVy], row[kVz]);
+  }
+  std::fflush(out);
+}
+
+}  // namespace LAMMPS_NS
