@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// fix sorter/camera: the area camera over the belt end. Every 1/f s it publishes a frame of
+// the bodies inside its window (DESIGN §6) through the coupling protocol (DESIGN §5), waits for
+// the tracker's nozzle commands and hands them to the nozzle bar. Doc: doc/fix_sorter_camera.txt.
+#ifdef FIX_CLASS
+
+FixStyle(sorter/camera,FixSorterCamera)
+
+#else
+
+#ifndef LMP_FIX_SORTER_CAMERA_H
+#define LMP_FIX_SORTER_CAMERA_H
+
+#include "body_access.h"
+#include "fix.h"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sorter::exchange {
+class ExchangeDirectory;
+struct Frame;
+struct NozzleCommands;
+}  // namespace sorter::exchange
+
+namespace LAMMPS_NS {
+
+class ValveActuator;
+
+class FixSorterCamera : public Fix {
+ public:
+  FixSorterCamera(class LAMMPS *, int, char **);
+  ~FixSorterCamera() override;
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int) override;
+
+ private:
+  // One body in the window as this rank sees it; gathered to rank 0 as a flat double array.
+  struct Sighting {
+    double x, y, color, extent_x, extent_y, tag, vx, vy;
+  };
+  static constexpr int sighting_doubles = 8;
+
+  enum class Mode { lockstep, record };
+
+  void parse_arguments(int narg, char **arg);
+  double frame_time(long frame) const;
+  void take_due_frames();
+  void take_frame(long frame, double lookahead);
+  std::vector<Sighting> sightings(double lookahead);
+  std::vector<Sighting> gather_on_root(const std::vector<Sighting> &local);
+  void publish_on_root(long frame, const std::vector<Sighting> &rows);
+  void apply_commands(const std::vector<double> &flat);
+  void write_truth(long frame, const std::vector<Sighting> &rows);
+  void fail_all_if_root_failed(const std::string &root_error);
+
+  // keywords
+  std::string directory_;
+  Mode mode_ = Mode::lockstep;
+  double rate_ = 200.0;  // Hz
+  double x_lo_ = -0.10, x_hi_ = 0.0, y_lo_ = -0.09, y_hi_ = 0.09;
+  bool start_given_ = false;
+  double start_time_ = 0.0;
+  double timeout_ = 60.0;  // s
+  std::string nozzles_id_;
+  bool extents_ = false;
+  std::string truth_path_;
+  ColourClasses colours_;
+
+  // state
+  BodyAccess bodies_;
+  ValveActuator *actuator_ = nullptr;
+  std::unique_ptr<sorter::exchange::ExchangeDirectory> exchange_;  // rank 0 only
+  std::FILE *truth_ = nullptr;                                      // rank 0 only
+  long next_frame_ = 0;
+  double last_frame_time_ = 0.0;
+  long last_count_ = 0;
+  long commands_received_ = 0;
+  long commands_unapplied_ = 0;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
+#endif
