@@ -11,6 +11,8 @@
 
 #include "comm.h"
 #include "error.h"
+#include "fix_args.h"
+#include "gather_rows.h"
 #include "modify.h"
 #include "update.h"
 
@@ -31,27 +33,6 @@ const char *const style_name = "sorter/camera";
 // fall on a step boundary up to this fraction of dt belong to the later step, so that rounding
 // in t_start + k/f never moves a frame by a whole step.
 constexpr double step_tolerance = 1.0e-6;
-
-[[noreturn]] void illegal(Error *error, const std::string &what) {
-  error->all(FLERR, ("Illegal fix " + std::string(style_name) + " command: " + what).c_str());
-  std::abort();  // error->all does not return
-}
-
-double number_argument(Error *error, const char *keyword, const char *text, const char *expected) {
-  char *end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value)) {
-    illegal(error, "keyword '" + std::string(keyword) + "' expects " + expected + ", found '" + text + "'");
-  }
-  return value;
-}
-
-void require_values(Error *error, int iarg, int count, int narg, const char *keyword, const char *expected) {
-  if (iarg + count >= narg) {
-    illegal(error, "keyword '" + std::string(keyword) + "' expects " + expected);
-  }
-}
 
 }  // namespace
 
@@ -106,73 +87,63 @@ FixSorterCamera::~FixSorterCamera() {
 /* ---------------------------------------------------------------------- */
 
 void FixSorterCamera::parse_arguments(int narg, char **arg) {
+  const FixArgs args(lmp, style_name, narg, arg);
+  const auto positive = [&](int i, const char *what, const char *unit) {
+    const double value = args.number(i, what);
+    if (!(value > 0.0)) {
+      args.fail((std::string(what) + " expects a value > 0 " + unit + ", got '" + args.word(i) + "'").c_str());
+    }
+    return value;
+  };
+  const auto choice = [&](int i, const char *what, const char *first, const char *second) {
+    args.require(i, what, (std::string(first) + " or " + second).c_str());
+    if (args.is(i, first)) return true;
+    if (args.is(i, second)) return false;
+    args.fail((std::string(what) + " expects " + first + " or " + second + ", got '" + args.word(i) + "'").c_str());
+  };
+
   bool window_given = false;
-  for (int iarg = 3; iarg < narg; ++iarg) {
-    const char *keyword = arg[iarg];
-    if (std::strcmp(keyword, "exchange") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "a directory");
-      directory_ = arg[++iarg];
-    } else if (std::strcmp(keyword, "mode") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "lockstep or record");
-      const char *value = arg[++iarg];
-      if (std::strcmp(value, "lockstep") == 0) {
-        mode_ = Mode::lockstep;
-      } else if (std::strcmp(value, "record") == 0) {
-        mode_ = Mode::record;
-      } else {
-        illegal(error, "keyword 'mode' expects lockstep or record, found '" + std::string(value) + "'");
-      }
-    } else if (std::strcmp(keyword, "rate") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "a frame rate [Hz]");
-      rate_ = number_argument(error, keyword, arg[++iarg], "a frame rate > 0 [Hz]");
-      if (!(rate_ > 0.0)) illegal(error, "keyword 'rate' expects a frame rate > 0 [Hz], found " + std::string(arg[iarg]));
-    } else if (std::strcmp(keyword, "window") == 0) {
-      require_values(error, iarg, 4, narg, keyword, "x_lo x_hi y_lo y_hi [m]");
-      x_lo_ = number_argument(error, keyword, arg[iarg + 1], "x_lo [m]");
-      x_hi_ = number_argument(error, keyword, arg[iarg + 2], "x_hi [m]");
-      y_lo_ = number_argument(error, keyword, arg[iarg + 3], "y_lo [m]");
-      y_hi_ = number_argument(error, keyword, arg[iarg + 4], "y_hi [m]");
-      iarg += 4;
+  for (int i = 3; i < narg; ++i) {
+    if (args.is(i, "exchange")) {
+      args.require(++i, "keyword 'exchange'", "a directory");
+      directory_ = args.word(i);
+    } else if (args.is(i, "mode")) {
+      mode_ = choice(++i, "keyword 'mode'", "lockstep", "record") ? Mode::lockstep : Mode::record;
+    } else if (args.is(i, "rate")) {
+      rate_ = positive(++i, "keyword 'rate'", "[Hz]");
+    } else if (args.is(i, "window")) {
+      x_lo_ = args.number(i + 1, "keyword 'window' (x_lo)");
+      x_hi_ = args.number(i + 2, "keyword 'window' (x_hi)");
+      y_lo_ = args.number(i + 3, "keyword 'window' (y_lo)");
+      y_hi_ = args.number(i + 4, "keyword 'window' (y_hi)");
+      i += 4;
       window_given = true;
-    } else if (std::strcmp(keyword, "start") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "the time of frame 0 [s]");
-      start_time_ = number_argument(error, keyword, arg[++iarg], "the time of frame 0 [s]");
+    } else if (args.is(i, "start")) {
+      start_time_ = args.number(++i, "keyword 'start'");
       start_given_ = true;
-    } else if (std::strcmp(keyword, "timeout") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "a time [s]");
-      timeout_ = number_argument(error, keyword, arg[++iarg], "a time > 0 [s]");
-      if (!(timeout_ > 0.0)) illegal(error, "keyword 'timeout' expects a time > 0 [s], found " + std::string(arg[iarg]));
-    } else if (std::strcmp(keyword, "nozzles") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "the ID of a sorter/nozzlebar fix");
-      nozzles_id_ = arg[++iarg];
-    } else if (std::strcmp(keyword, "extents") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "yes or no");
-      const char *value = arg[++iarg];
-      if (std::strcmp(value, "yes") == 0) {
-        extents_ = true;
-      } else if (std::strcmp(value, "no") == 0) {
-        extents_ = false;
-      } else {
-        illegal(error, "keyword 'extents' expects yes or no, found '" + std::string(value) + "'");
-      }
-    } else if (std::strcmp(keyword, "truth") == 0) {
-      require_values(error, iarg, 1, narg, keyword, "a file name");
-      truth_path_ = arg[++iarg];
-    } else if (std::strcmp(keyword, "reject_types") == 0) {
-      iarg = colours_.parse(lmp, style_name, narg, arg, iarg) - 1;
+    } else if (args.is(i, "timeout")) {
+      timeout_ = positive(++i, "keyword 'timeout'", "[s]");
+    } else if (args.is(i, "nozzles")) {
+      args.require(++i, "keyword 'nozzles'", "the ID of a sorter/nozzlebar fix");
+      nozzles_id_ = args.word(i);
+    } else if (args.is(i, "extents")) {
+      extents_ = choice(++i, "keyword 'extents'", "yes", "no");
+    } else if (args.is(i, "truth")) {
+      args.require(++i, "keyword 'truth'", "a file name");
+      truth_path_ = args.word(i);
+    } else if (args.is(i, "reject_types")) {
+      i = colours_.parse(lmp, style_name, narg, arg, i) - 1;
     } else {
-      illegal(error, "unknown keyword '" + std::string(keyword) +
-                         "' (expected exchange, mode, rate, window, start, timeout, nozzles, extents, truth or "
-                         "reject_types)");
+      args.unknown_keyword(i);
     }
   }
 
-  if (directory_.empty()) illegal(error, "keyword 'exchange DIRECTORY' is required");
+  if (directory_.empty()) args.fail("keyword 'exchange DIRECTORY' is required");
   if (window_given && !(x_lo_ < x_hi_ && y_lo_ < y_hi_)) {
-    illegal(error, "keyword 'window' expects x_lo < x_hi and y_lo < y_hi");
+    args.fail("keyword 'window' expects x_lo < x_hi and y_lo < y_hi");
   }
   if (mode_ == Mode::record && !nozzles_id_.empty()) {
-    illegal(error, "keyword 'nozzles' needs mode lockstep: a recording gets no valve commands");
+    args.fail("keyword 'nozzles' needs mode lockstep: a recording gets no valve commands");
   }
 }
 
@@ -185,18 +156,18 @@ int FixSorterCamera::setmask() { return END_OF_STEP | POST_RUN; }
 void FixSorterCamera::init() {
   const double period = 1.0 / rate_;
   if (period < update->dt * (1.0 - step_tolerance)) {
-    illegal(error, "frame period 1/rate = " + std::to_string(period) + " s is shorter than the time step " +
-                       std::to_string(update->dt) + " s");
+    fail("frame period 1/rate = " + std::to_string(period) + " s is shorter than the time step " +
+         std::to_string(update->dt) + " s");
   }
 
   actuator_ = nullptr;
   if (!nozzles_id_.empty()) {
     const int ifix = modify->find_fix(nozzles_id_.c_str());
-    if (ifix < 0) illegal(error, "keyword 'nozzles': no fix with ID '" + nozzles_id_ + "'");
+    if (ifix < 0) fail("keyword 'nozzles': no fix with ID '" + nozzles_id_ + "'");
     actuator_ = dynamic_cast<ValveActuator *>(modify->fix[ifix]);
     if (!actuator_) {
-      illegal(error, "keyword 'nozzles': fix '" + nozzles_id_ + "' (" + modify->fix[ifix]->style +
-                         ") cannot open valves; give the ID of a sorter/nozzlebar fix");
+      fail("keyword 'nozzles': fix '" + nozzles_id_ + "' (" + modify->fix[ifix]->style +
+           ") cannot open valves; give the ID of a sorter/nozzlebar fix");
     }
   }
   bodies_.init();
@@ -254,18 +225,15 @@ void FixSorterCamera::take_due_frames() {
   const double now = update->get_cur_time();
   const double dt = update->dt;
   if (next_frame_ > 0 && now < last_frame_time_ - dt) {
-    error->all(FLERR, ("Fix sorter/camera: simulation time went back from " + std::to_string(last_frame_time_) +
-                       " s to " + std::to_string(now) + " s (reset_timestep?); frames must advance in time")
-                          .c_str());
+    fail("simulation time went back from " + std::to_string(last_frame_time_) + " s to " + std::to_string(now) +
+         " s (reset_timestep?); frames must advance in time");
   }
   for (;;) {
     const double lookahead = frame_time(next_frame_) - now;
     if (lookahead >= dt * (1.0 - step_tolerance)) return;
     if (lookahead < -step_tolerance * dt) {
-      error->all(FLERR, ("Fix sorter/camera: frame " + std::to_string(next_frame_) + " was due at t = " +
-                         std::to_string(frame_time(next_frame_)) + " s, before the current time " +
-                         std::to_string(now) + " s; set 'start' to a time not in the past")
-                            .c_str());
+      fail("frame " + std::to_string(next_frame_) + " was due at t = " + std::to_string(frame_time(next_frame_)) +
+           " s, before the current time " + std::to_string(now) + " s; set 'start' to a time not in the past");
     }
     take_frame(next_frame_, std::max(lookahead, 0.0));
     last_frame_time_ = frame_time(next_frame_);
@@ -276,7 +244,10 @@ void FixSorterCamera::take_due_frames() {
 /* ---------------------------------------------------------------------- */
 
 void FixSorterCamera::take_frame(long frame, double lookahead) {
-  const std::vector<Sighting> rows = gather_on_root(sightings(lookahead));
+  std::vector<double> rows = gather_rows(world, sightings(lookahead));
+  // Sorted by x, then y (then id): a frame does not depend on how the bodies are spread over
+  // ranks, so serial and parallel frames are byte-identical.
+  sort_rows(rows, columns, {column_x, column_y, column_id});
 
   std::string root_error;
   std::vector<double> commands;  // valve, open, close per command
@@ -294,7 +265,7 @@ void FixSorterCamera::take_frame(long frame, double lookahead) {
   }
   fail_all_if_root_failed(root_error);
 
-  long counts[2] = {static_cast<long>(rows.size()), static_cast<long>(commands.size())};
+  long counts[2] = {static_cast<long>(rows.size() / columns), static_cast<long>(commands.size())};
   MPI_Bcast(counts, 2, MPI_LONG, 0, world);
   last_count_ = counts[0];
   commands.resize(static_cast<std::size_t>(counts[1]));
@@ -308,57 +279,32 @@ void FixSorterCamera::take_frame(long frame, double lookahead) {
    spheres) and every free sphere.
 ------------------------------------------------------------------------- */
 
-std::vector<FixSorterCamera::Sighting> FixSorterCamera::sightings(double lookahead) {
+std::vector<double> FixSorterCamera::sightings(double lookahead) {
   bodies_.update();
-  std::vector<Sighting> found;
+  std::vector<double> rows;
   for (const BodyState &body : bodies_.bodies()) {
     if (!(body.mask & groupbit)) continue;
     const double x = body.x[0] + body.v[0] * lookahead;
     const double y = body.x[1] + body.v[1] * lookahead;
     if (x < x_lo_ || x > x_hi_ || y < y_lo_ || y > y_hi_) continue;
-    found.push_back({x, y, static_cast<double>(colours_.colour_class(body.type)), body.hi[0] - body.lo[0],
-                     body.hi[1] - body.lo[1], static_cast<double>(body.tag), body.v[0], body.v[1]});
+    rows.insert(rows.end(), {x, y, static_cast<double>(colours_.colour_class(body.type)), body.hi[0] - body.lo[0],
+                             body.hi[1] - body.lo[1], static_cast<double>(body.tag), body.v[0], body.v[1]});
   }
-  return found;
-}
-
-/* ----------------------------------------------------------------------
-   Rows of all ranks on rank 0, sorted by x, then y (then id), so that a frame does not depend
-   on how the bodies are spread over ranks: serial and parallel frames are byte-identical.
-------------------------------------------------------------------------- */
-
-std::vector<FixSorterCamera::Sighting> FixSorterCamera::gather_on_root(const std::vector<Sighting> &local) {
-  const int nprocs = comm->nprocs;
-  const int send_count = static_cast<int>(local.size()) * sighting_doubles;
-  std::vector<int> counts(comm->me == 0 ? nprocs : 0);
-  MPI_Gather(&send_count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-
-  std::vector<int> displacements(counts.size());
-  int total = 0;
-  for (std::size_t p = 0; p < counts.size(); ++p) {
-    displacements[p] = total;
-    total += counts[p];
-  }
-  std::vector<Sighting> all(static_cast<std::size_t>(total / sighting_doubles));
-  static_assert(sizeof(Sighting) == sighting_doubles * sizeof(double), "Sighting must be a flat row of doubles");
-  MPI_Gatherv(local.data(), send_count, MPI_DOUBLE, all.data(), counts.data(), displacements.data(), MPI_DOUBLE, 0,
-              world);
-  std::sort(all.begin(), all.end(), [](const Sighting &a, const Sighting &b) {
-    return std::tie(a.x, a.y, a.tag) < std::tie(b.x, b.y, b.tag);
-  });
-  return all;
+  return rows;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixSorterCamera::publish_on_root(long frame, const std::vector<Sighting> &rows) {
+void FixSorterCamera::publish_on_root(long frame, const std::vector<double> &rows) {
   exchange::Frame image;
   image.index = frame;
   image.time = frame_time(frame);
   image.has_extents = extents_;
-  image.detections.reserve(rows.size());
-  for (const Sighting &s : rows) {
-    image.detections.push_back({s.x, s.y, static_cast<int>(s.color), s.extent_x, s.extent_y});
+  image.detections.reserve(rows.size() / columns);
+  for (std::size_t r = 0; r < rows.size(); r += columns) {
+    const double *row = &rows[r];
+    image.detections.push_back(
+        {row[column_x], row[column_y], static_cast<int>(row[column_colour]), row[column_extent_x], row[column_extent_y]});
   }
   exchange_->write_frame(image);
   write_truth(frame, rows);
@@ -366,17 +312,19 @@ void FixSorterCamera::publish_on_root(long frame, const std::vector<Sighting> &r
 
 /* ---------------------------------------------------------------------- */
 
-void FixSorterCamera::write_truth(long frame, const std::vector<Sighting> &rows) {
+void FixSorterCamera::write_truth(long frame, const std::vector<double> &rows) {
   if (!truth_) return;
   // Same decimals as the frame file, so a row's x and y match its frame line character by character.
   constexpr int position_decimals = 7;
   std::string text;
-  for (std::size_t row = 0; row < rows.size(); ++row) {
-    const Sighting &s = rows[row];
-    text += std::to_string(frame) + ',' + std::to_string(row) + ',' + std::to_string(static_cast<long>(s.tag)) + ',' +
-            exchange::format_fixed(s.x, position_decimals) + ',' + exchange::format_fixed(s.y, position_decimals) +
-            ',' + exchange::format_fixed(s.vx, position_decimals) + ',' +
-            exchange::format_fixed(s.vy, position_decimals) + '\n';
+  for (std::size_t r = 0; r < rows.size(); r += columns) {
+    const double *row = &rows[r];
+    text += std::to_string(frame) + ',' + std::to_string(r / columns) + ',' +
+            std::to_string(static_cast<long>(row[column_id])) + ',' +
+            exchange::format_fixed(row[column_x], position_decimals) + ',' +
+            exchange::format_fixed(row[column_y], position_decimals) + ',' +
+            exchange::format_fixed(row[column_vx], position_decimals) + ',' +
+            exchange::format_fixed(row[column_vy], position_decimals) + '\n';
   }
   if (std::fputs(text.c_str(), truth_) < 0 || std::fflush(truth_) != 0) {
     throw std::runtime_error("cannot write truth file " + truth_path_ + ": " + std::strerror(errno));
@@ -414,5 +362,13 @@ void FixSorterCamera::fail_all_if_root_failed(const std::string &root_error) {
   std::string message = root_error;
   message.resize(static_cast<std::size_t>(length));
   MPI_Bcast(&message[0], length, MPI_CHAR, 0, world);
-  error->all(FLERR, ("Fix sorter/camera " + std::string(id) + ": " + message).c_str());
+  fail(message);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSorterCamera::fail(const std::string &message) {
+  const std::string text = "Fix " + std::string(style_name) + " " + id + ": " + message;
+  error->all(FLERR, text.c_str());
+  std::abort();  // Error::all does not return
 }

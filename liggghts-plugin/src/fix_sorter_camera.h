@@ -42,11 +42,10 @@ class FixSorterCamera : public Fix {
   double compute_vector(int) override;
 
  private:
-  // One body in the window as this rank sees it; gathered to rank 0 as a flat double array.
-  struct Sighting {
-    double x, y, color, extent_x, extent_y, tag, vx, vy;
+  // One body in the window: a row of doubles, gathered from all ranks to rank 0.
+  enum Column {
+    column_x, column_y, column_colour, column_extent_x, column_extent_y, column_id, column_vx, column_vy, columns
   };
-  static constexpr int sighting_doubles = 8;
 
   enum class Mode { lockstep, record };
 
@@ -54,12 +53,12 @@ class FixSorterCamera : public Fix {
   double frame_time(long frame) const;
   void take_due_frames();
   void take_frame(long frame, double lookahead);
-  std::vector<Sighting> sightings(double lookahead);
-  std::vector<Sighting> gather_on_root(const std::vector<Sighting> &local);
-  void publish_on_root(long frame, const std::vector<Sighting> &rows);
+  std::vector<double> sightings(double lookahead);
+  void publish_on_root(long frame, const std::vector<double> &rows);
   void apply_commands(const std::vector<double> &flat);
-  void write_truth(long frame, const std::vector<Sighting> &rows);
+  void write_truth(long frame, const std::vector<double> &rows);
   void fail_all_if_root_failed(const std::string &root_error);
+  [[noreturn]] void fail(const std::string &message);
 
   // keywords
   std::string directory_;

@@ -372,11 +372,13 @@ def cmd_errors(runner, _args):
                  ["sorter/camera", "already holds frame_00000000.txt"], before=stale)
 
     expect_error(runner, "errors_keyword", sphere_scene("exchange", "mode record colour 3"),
-                 ["Illegal fix sorter/camera command", "unknown keyword 'colour'"])
+                 ["Fix sorter/camera: unknown keyword 'colour'"])
     expect_error(runner, "errors_window", sphere_scene("exchange", "mode record window 0 -0.1 -0.09 0.09"),
                  ["keyword 'window' expects x_lo < x_hi"])
     expect_error(runner, "errors_rate", sphere_scene("exchange", "mode record rate fast"),
-                 ["keyword 'rate' expects a frame rate > 0 [Hz], found 'fast'"])
+                 ["Fix sorter/camera: keyword 'rate' expects a number, got 'fast'"])
+    expect_error(runner, "errors_rate_zero", sphere_scene("exchange", "mode record rate 0"),
+                 ["keyword 'rate' expects a value > 0 [Hz], got '0'"])
     expect_error(runner, "errors_nozzles", sphere_scene("exchange", "nozzles integrate"),
                  ["fix 'integrate' (nve/sphere) cannot open valves"])
     expect_error(runner, "errors_record_nozzles", sphere_scene("exchange", "mode record nozzles integrate"),
