@@ -194,8 +194,8 @@ void FixSorterCamera::post_run() {
   const std::string unapplied =
       commands_unapplied_ > 0 ? ", " + std::to_string(commands_unapplied_) + " not applied (no 'nozzles' fix)" : "";
   const std::string summary = "fix " + std::string(style_name) + " " + id + ": " + std::to_string(next_frame_) +
-                              " frames in " + directory_ + " so far, " + std::to_string(commands_received_) +
-                              " valve commands received" + unapplied + "\n";
+                              " frames so far (exchange directory " + directory_ + "), " +
+                              std::to_string(commands_received_) + " valve commands received" + unapplied + "\n";
   if (screen) std::fputs(summary.c_str(), screen);
   if (logfile) std::fputs(summary.c_str(), logfile);
 }

@@ -316,7 +316,7 @@ def cmd_lockstep(runner, args):
     answers = sorted(p.name for p in exchange.glob("nozzles_*.txt"))
     check(answers == [f"nozzles_{k:08d}.txt" for k in range(frames)], f"answers {answers}")
     # No nozzle bar in this scene: the commands must be counted and reported, not dropped silently.
-    summary = f"{frames} frames in exchange so far, {len(commands)} valve commands received, " \
+    summary = f"{frames} frames so far (exchange directory exchange), {len(commands)} valve commands received, " \
               f"{len(commands)} not applied"
     check(summary in result.stdout, f"LIGGGHTS output lacks {summary!r}")
     check("no 'nozzles' fix is given" in result.stdout, "no warning about commands without a nozzle bar")
