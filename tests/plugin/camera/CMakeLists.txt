@@ -21,6 +21,10 @@ foreach(np 1 2)
            COMMAND ${_check} lockstep --np ${np} ${_common} --work ${CMAKE_CURRENT_BINARY_DIR}/lockstep_np${np})
 endforeach()
 
+add_test(NAME plugin.camera.example
+         COMMAND ${_check} example ${_common} --example ${PROJECT_SOURCE_DIR}/liggghts-plugin/examples/camera
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/example)
+
 get_property(_camera_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_camera_tests} PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
 set_tests_properties(plugin.camera.parallel plugin.camera.clumps_np2 plugin.camera.lockstep_np2

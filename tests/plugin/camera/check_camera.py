@@ -16,6 +16,7 @@ file and the exchange against values worked out here, independently of the fix:
              commands arrive, the exchange continues over both runs and ends with `end`
   timeout    lock-step with nobody answering: a clear error naming the awaited file
   errors     malformed answer, a directory holding an earlier run, bad keywords
+  example    liggghts-plugin/examples/camera runs as documented and records a complete exchange
 """
 
 import argparse
@@ -523,18 +524,35 @@ def cmd_clumps(runner, args):
     finish("clumps")
 
 
+def cmd_example(runner, args):
+    folder = runner.fresh("example")
+    for source in pathlib.Path(args.example).iterdir():
+        shutil.copy(source, folder)
+    result = runner.liggghts(folder, (folder / "in.camera").read_text())
+    if check(result.returncode == 0, f"example failed:\n{result.stdout[-3000:]}"):
+        frames = int(0.16 * 200 + 1e-9) + 1  # run 16000 steps of 1e-5 s at 200 Hz, frame 0 at t = 0
+        check_exchange_closed(folder / "frames", frames)
+        truth = read_truth(folder / "truth.csv")
+        counts = [read_frame(folder / "frames" / f"frame_{k:08d}.txt")[2] for k in range(frames)]
+        check(sum(counts) == len(truth), f"example: frames hold {sum(counts)} rows, truth has {len(truth)}")
+        check(max(counts) > 20 and counts[-1] == 0, f"example: counts {counts}: clumps should pass the window")
+        print(f"example: {frames} frames, counts {counts}, {result.seconds:.1f} s")
+    finish("example")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["frames", "parallel", "clumps", "lockstep", "timeout", "errors"])
+    parser.add_argument("command", choices=["frames", "parallel", "clumps", "lockstep", "timeout", "errors", "example"])
     parser.add_argument("--launcher", required=True)
     parser.add_argument("--mpiexec", default="mpirun")
     parser.add_argument("--responder", help="camera_test_responder (lockstep, errors)")
     parser.add_argument("--work", required=True, help="scratch directory")
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--example", help="liggghts-plugin/examples/camera (example)")
     args = parser.parse_args()
     runner = Runner(args)
     {"frames": cmd_frames, "parallel": cmd_parallel, "clumps": cmd_clumps, "lockstep": cmd_lockstep,
-     "timeout": cmd_timeout, "errors": cmd_errors}[args.command](runner, args)
+     "timeout": cmd_timeout, "errors": cmd_errors, "example": cmd_example}[args.command](runner, args)
 
 
 if __name__ == "__main__":
