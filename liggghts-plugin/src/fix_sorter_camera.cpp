@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <chrono>
 #include <exception>
+#include <thread>
 #include <tuple>
 
 #include "comm.h"
@@ -33,6 +35,21 @@ const char *const style_name = "sorter/camera";
 // fall on a step boundary up to this fraction of dt belong to the later step, so that rounding
 // in t_start + k/f never moves a frame by a whole step.
 constexpr double step_tolerance = 1.0e-6;
+
+// MPI_Bcast from rank 0 that sleeps while it waits. Rank 0 may wait seconds for the tracker, and
+// a blocking broadcast spins the other ranks on the cores the tracker needs (measured:
+// docs/benchmarks.md, sorter/camera). The pause grows to 200 us, far below a frame period.
+void broadcast_while_root_waits(void *data, int count, MPI_Datatype type, MPI_Comm world) {
+  MPI_Request request;
+  MPI_Ibcast(data, count, type, 0, world, &request);
+  auto pause = std::chrono::microseconds(5);
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(pause);
+    pause = std::min(std::chrono::microseconds(200), pause * 2);
+  }
+}
 
 }  // namespace
 
@@ -357,7 +374,7 @@ void FixSorterCamera::apply_commands(const std::vector<double> &flat) {
 
 void FixSorterCamera::fail_all_if_root_failed(const std::string &root_error) {
   int length = static_cast<int>(root_error.size());
-  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  broadcast_while_root_waits(&length, 1, MPI_INT, world);
   if (length == 0) return;
   std::string message = root_error;
   message.resize(static_cast<std::size_t>(length));
