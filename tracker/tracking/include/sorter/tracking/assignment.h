@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Rectangular linear assignment (Jonker-Volgenant: column reduction, augmenting row
+// reduction, shortest augmenting paths).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace sorter::tracking {
+
+/// Marks a pair that may not be assigned.
+constexpr double forbidden = std::numeric_limits<double>::infinity();
+
+/// A dense row-major cost matrix that the caller owns; entries are finite or `forbidden`.
+struct CostView {
+  const double* data = nullptr;
+  int rows = 0;
+  int cols = 0;
+  double at(int row, int col) const { return data[static_cast<std::size_t>(row) * cols + col]; }
+};
+
+struct Assignment {
+  std::vector<int> column_of_row;  ///< -1: row left unassigned
+  std::vector<int> row_of_column;  ///< -1: column left unassigned
+  int size = 0;                    ///< number of assigned pairs
+  double cost = 0.0;               ///< sum of the assigned pairs' costs
+};
+
+namespace detail {
+/// The cost used when a matrix holds forbidden pairs: compared lexicographically.
+struct LexicographicCost {
+  std::int64_t forbidden_count = 0;  ///< forbidden pairs used (exact integer)
+  double value = 0.0;                ///< sum of allowed costs
+};
+
+template <class Cost>
+struct JonkerVolgenantWorkspace {
+  std::vector<Cost> square_costs;  ///< the padded (or converted) matrix when needed
+  std::vector<Cost> price;         ///< column dual variables v
+  std::vector<Cost> distance;      ///< shortest-path distances
+};
+}  // namespace detail
+
+/// Solves: among all assignments (each row to at most one column and vice versa, never a
+/// forbidden pair) of maximum cardinality, find one of minimum total cost.
+///
+/// Forbidden pairs are exact: when the matrix holds any, costs become lexicographic pairs
+/// (number of forbidden pairs used, sum of allowed costs), so no "big number" can change the
+/// answer. A rectangular matrix is padded to a square one with zero-cost rows (or columns),
+/// which does not change the optimum. Every phase is bounded: augmenting row reduction
+/// runs at most two passes of at most 8 n steps each (a floating-point tie cannot make it
+/// cycle), and each shortest-path search scans every column at most once.
+///
+/// The solver keeps its workspace between calls, so a tracker that solves one problem per
+/// frame does not allocate in steady state. Not thread-safe; use one solver per thread.
+class AssignmentSolver {
+public:
+  /// Throws std::invalid_argument on NaN, -infinity, or |cost| > 1e150 (overflow guard).
+  const Assignment& solve(const CostView& costs);
+
+private:
+  template <class Cost>
+  void solve_square(int n, const Cost* cost, detail::JonkerVolgenantWorkspace<Cost>& work);
+
+  Assignment result_;
+  detail::JonkerVolgenantWorkspace<double> real_;
+  detail::JonkerVolgenantWorkspace<detail::LexicographicCost> lexicographic_;
+  // Jonker-Volgenant integer state, reused between calls.
+  std::vector<int> row_column_, column_row_, free_rows_, column_list_, predecessor_, matches_;
+};
+
+}  // namespace sorter::tracking

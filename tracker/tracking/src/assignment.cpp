@@ -1,0 +1,289 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Jonker & Volgenant, "A shortest augmenting path algorithm for dense and sparse linear
+// assignment problems", Computing 38 (1987) 325-340, on a square matrix; the public entry
+// point reduces rectangular and forbidden-pair problems to it exactly.
+#include "sorter/tracking/assignment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sorter::tracking {
+
+using detail::LexicographicCost;
+
+namespace detail {
+inline LexicographicCost operator+(LexicographicCost a, LexicographicCost b) {
+  return {a.forbidden_count + b.forbidden_count, a.value + b.value};
+}
+inline LexicographicCost operator-(LexicographicCost a, LexicographicCost b) {
+  return {a.forbidden_count - b.forbidden_count, a.value - b.value};
+}
+inline bool operator<(LexicographicCost a, LexicographicCost b) {
+  return a.forbidden_count != b.forbidden_count ? a.forbidden_count < b.forbidden_count : a.value < b.value;
+}
+inline bool operator==(LexicographicCost a, LexicographicCost b) {
+  return a.forbidden_count == b.forbidden_count && a.value == b.value;
+}
+inline bool operator<=(LexicographicCost a, LexicographicCost b) { return !(b < a); }
+}  // namespace detail
+
+namespace {
+
+constexpr double largest_cost = 1e150;  // sums of n <= 1e6 such costs stay far from overflow
+
+}  // namespace
+
+template <class Cost>
+void AssignmentSolver::solve_square(int n, const Cost* c, detail::JonkerVolgenantWorkspace<Cost>& work) {
+  const auto cost = [&](int i, int j) -> const Cost& { return c[static_cast<std::size_t>(i) * n + j]; };
+  std::vector<int>& x = row_column_;     // column of row i, -1 free
+  std::vector<int>& y = column_row_;     // row of column j, -1 free
+  std::vector<Cost>& v = work.price;
+  x.assign(n, -1);
+  y.assign(n, -1);
+  v.assign(n, Cost{});
+  matches_.assign(n, 0);
+  free_rows_.resize(n);
+
+  // Column reduction, last column first (it leaves more rows free for the cheap phases).
+  for (int j = n - 1; j >= 0; --j) {
+    int best_row = 0;
+    Cost best = cost(0, j);
+    for (int i = 1; i < n; ++i) {
+      if (cost(i, j) < best) {
+        best = cost(i, j);
+        best_row = i;
+      }
+    }
+    v[j] = best;
+    if (++matches_[best_row] == 1) {
+      x[best_row] = j;
+      y[j] = best_row;
+    } else if (v[j] < v[x[best_row]]) {
+      const int previous = x[best_row];
+      x[best_row] = j;
+      y[j] = best_row;
+      y[previous] = -1;
+    }
+  }
+
+  // Reduction transfer from rows assigned once; collect the unassigned rows.
+  int free_count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (matches_[i] == 0) {
+      free_rows_[free_count++] = i;
+    } else if (matches_[i] == 1 && n > 1) {
+      const int assigned = x[i];
+      bool first = true;
+      Cost least{};
+      for (int j = 0; j < n; ++j) {
+        if (j == assigned) continue;
+        const Cost reduced = cost(i, j) - v[j];
+        if (first || reduced < least) {
+          least = reduced;
+          first = false;
+        }
+      }
+      v[assigned] = v[assigned] - least;
+    }
+  }
+
+  // Augmenting row reduction: two passes, each bounded so that rounding cannot make it cycle.
+  if (n > 1) {
+    const long step_limit = 8L * n;
+    for (int pass = 0; pass < 2 && free_count > 0; ++pass) {
+      const int previous_free = free_count;
+      free_count = 0;
+      long steps = 0;
+      int k = 0;
+      while (k < previous_free) {
+        const int i = free_rows_[k++];
+        // Smallest and second smallest reduced cost of row i.
+        int j1 = 0, j2 = 1;
+        Cost u1 = cost(i, 0) - v[0];
+        Cost u2 = cost(i, 1) - v[1];
+        if (u2 < u1) {
+          std::swap(u1, u2);
+          std::swap(j1, j2);
+        }
+        for (int j = 2; j < n; ++j) {
+          const Cost h = cost(i, j) - v[j];
+          if (h < u2) {
+            if (u1 <= h) {
+              u2 = h;
+              j2 = j;
+            } else {
+              u2 = u1;
+              j2 = j1;
+              u1 = h;
+              j1 = j;
+            }
+          }
+        }
+        int displaced = y[j1];
+        const bool strict = u1 < u2;
+        if (strict) {
+          v[j1] = v[j1] - (u2 - u1);
+        } else if (displaced >= 0) {
+          // A tie: take the second column, which may be free.
+          j1 = j2;
+          displaced = y[j2];
+        }
+        if (displaced >= 0) x[displaced] = -1;
+        x[i] = j1;
+        y[j1] = i;
+        if (displaced >= 0) {
+          if (strict && ++steps < step_limit) {
+            free_rows_[--k] = displaced;  // continue the same chain at once
+          } else {
+            free_rows_[free_count++] = displaced;
+          }
+        }
+      }
+    }
+  }
+
+  // Shortest augmenting paths (Dijkstra on reduced costs) for the remaining free rows.
+  std::vector<Cost>& d = work.distance;
+  d.resize(n);
+  column_list_.resize(n);
+  predecessor_.resize(n);
+  std::vector<int>& columns = column_list_;
+  std::vector<int>& pred = predecessor_;
+  for (int f = 0; f < free_count; ++f) {
+    const int start = free_rows_[f];
+    for (int j = 0; j < n; ++j) {
+      d[j] = cost(start, j) - v[j];
+      pred[j] = start;
+      columns[j] = j;
+    }
+    // columns[0, low): scanned; [low, up): at the current minimum, to scan; [up, n): the rest.
+    int low = 0, up = 0, last_scanned = -1, end_column = -1;
+    Cost minimum{};
+    while (end_column < 0) {
+      if (up == low) {
+        last_scanned = low - 1;
+        minimum = d[columns[up++]];
+        for (int k = up; k < n; ++k) {
+          const int j = columns[k];
+          const Cost h = d[j];
+          if (h <= minimum) {
+            if (h < minimum) {
+              up = low;
+              minimum = h;
+            }
+            columns[k] = columns[up];
+            columns[up++] = j;
+          }
+        }
+        for (int k = low; k < up; ++k) {
+          if (y[columns[k]] < 0) {
+            end_column = columns[k];
+            break;
+          }
+        }
+      }
+      if (end_column >= 0) break;
+      const int j1 = columns[low++];
+      const int i = y[j1];
+      const Cost offset = cost(i, j1) - v[j1] - minimum;
+      for (int k = up; k < n; ++k) {
+        const int j = columns[k];
+        const Cost candidate = cost(i, j) - v[j] - offset;
+        if (candidate < d[j]) {
+          d[j] = candidate;
+          pred[j] = i;
+          if (candidate == minimum) {
+            if (y[j] < 0) {
+              end_column = j;
+              break;
+            }
+            columns[k] = columns[up];
+            columns[up++] = j;
+          }
+        }
+      }
+    }
+    // Prices of the columns finished before the last minimum; then flip the path.
+    for (int k = 0; k <= last_scanned; ++k) {
+      const int j = columns[k];
+      v[j] = v[j] + d[j] - minimum;
+    }
+    for (int j = end_column;;) {
+      const int i = pred[j];
+      y[j] = i;
+      const int next = x[i];
+      x[i] = j;
+      j = next;
+      if (i == start) break;
+    }
+  }
+}
+
+const Assignment& AssignmentSolver::solve(const CostView& costs) {
+  if (costs.rows < 0 || costs.cols < 0) throw std::invalid_argument("assignment: negative matrix size");
+  if ((costs.rows > 0 && costs.cols > 0) && costs.data == nullptr) throw std::invalid_argument("assignment: no data");
+  const int rows = costs.rows, cols = costs.cols;
+  bool any_forbidden = false;
+  for (std::size_t k = 0, total = static_cast<std::size_t>(rows) * cols; k < total; ++k) {
+    const double value = costs.data[k];
+    if (value == forbidden) {
+      any_forbidden = true;
+    } else if (!(std::fabs(value) <= largest_cost)) {
+      throw std::invalid_argument("assignment: cost at row " + std::to_string(k / cols) + ", column " +
+                                  std::to_string(k % cols) + " is " + std::to_string(value) +
+                                  " (expected a finite cost of magnitude <= 1e150, or +infinity for forbidden)");
+    }
+  }
+
+  result_.column_of_row.assign(rows, -1);
+  result_.row_of_column.assign(cols, -1);
+  result_.size = 0;
+  result_.cost = 0.0;
+  if (rows == 0 || cols == 0) return result_;
+
+  // Square of side n; row r / column c of the square is entry (r, c) or (c, r) of the input.
+  const bool transposed = rows > cols;
+  const int n = std::max(rows, cols);
+  const int real_rows = transposed ? cols : rows;
+  const auto input = [&](int r, int c) { return transposed ? costs.at(c, r) : costs.at(r, c); };
+
+  if (!any_forbidden) {
+    const double* square = costs.data;
+    if (rows != cols) {
+      real_.square_costs.assign(static_cast<std::size_t>(n) * n, 0.0);
+      for (int r = 0; r < real_rows; ++r)
+        for (int c = 0; c < n; ++c) real_.square_costs[static_cast<std::size_t>(r) * n + c] = input(r, c);
+      square = real_.square_costs.data();
+    }
+    solve_square(n, square, real_);
+  } else {
+    lexicographic_.square_costs.assign(static_cast<std::size_t>(n) * n, LexicographicCost{});
+    for (int r = 0; r < real_rows; ++r) {
+      for (int c = 0; c < n; ++c) {
+        const double value = input(r, c);
+        lexicographic_.square_costs[static_cast<std::size_t>(r) * n + c] =
+            value == forbidden ? LexicographicCost{1, 0.0} : LexicographicCost{0, value};
+      }
+    }
+    solve_square(n, lexicographic_.square_costs.data(), lexicographic_);
+  }
+
+  for (int r = 0; r < real_rows; ++r) {
+    const int c = row_column_[r];
+    const int row = transposed ? c : r;
+    const int col = transposed ? r : c;
+    if (row >= rows || col >= cols) continue;  // matched to padding
+    const double value = costs.at(row, col);
+    if (value == forbidden) continue;
+    result_.column_of_row[row] = col;
+    result_.row_of_column[col] = row;
+    ++result_.size;
+    result_.cost += value;
+  }
+  return result_;
+}
+
+}  // namespace sorter::tracking
