@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Global nearest neighbour data association (paper section 2.2): one assignment of the
+// frame's measurements to the tracks that minimises the sum of squared Mahalanobis distances.
+#pragma once
+
+#include <vector>
+
+#include "sorter/tracking/assignment.h"
+#include "sorter/tracking/kalman_filter.h"
+
+namespace sorter::tracking {
+
+struct AssociationParameters {
+  /// Chi-square gate on the squared Mahalanobis distance (2 degrees of freedom);
+  /// 13.8155 keeps 99.9 % of true measurements.
+  double gate = 13.8155;
+  /// Cost of leaving a track without a measurement in this frame.
+  double miss_cost = 13.8155 / 2.0;
+  /// Cost of starting a new track from a measurement.
+  double birth_cost = 13.8155 / 2.0;
+};
+
+/// Solves  min  sum_{assigned (t, m)} d2(t, m) + miss_cost * #unassigned tracks
+///                                             + birth_cost * #unassigned measurements
+/// over all assignments using only pairs inside the gate. The problem splits into the
+/// connected components of the gate graph; each is solved exactly with the Jonker-Volgenant
+/// solver on the usual augmented matrix (tracks + birth rows, measurements + miss columns),
+/// so the cost of a frame grows with the size of its crowded clusters, not with n^3.
+/// Candidates come from a sweep over measurements sorted by x against each track's gate
+/// ellipse's bounding box (half widths sqrt(gate S_xx), sqrt(gate S_yy)).
+class GlobalNearestNeighbour {
+public:
+  explicit GlobalNearestNeighbour(AssociationParameters parameters = {});
+
+  const AssociationParameters& parameters() const noexcept { return parameters_; }
+
+  /// One innovation per track, one position per measurement. Returns, per track, the index
+  /// of its measurement or -1. Buffers are reused between calls.
+  const std::vector<int>& associate(const std::vector<Innovation>& tracks, const std::vector<Position>& measurements);
+
+  /// After associate(): per measurement, its track or -1 (a birth).
+  const std::vector<int>& track_of_measurement() const noexcept { return track_of_measurement_; }
+  /// After associate(): the number of gated pairs and the size of the largest cluster.
+  std::size_t gated_pairs() const noexcept { return edges_.size(); }
+  int largest_cluster() const noexcept { return largest_cluster_; }
+
+private:
+  struct Edge {
+    int track;
+    int measurement;
+    double distance;
+  };
+  int find_root(int node);
+
+  AssociationParameters parameters_;
+  AssignmentSolver solver_;
+  std::vector<int> measurement_of_track_, track_of_measurement_;
+  std::vector<int> by_x_;
+  std::vector<double> sorted_x_;
+  std::vector<Edge> edges_;
+  std::vector<int> parent_, component_of_root_, edge_start_, edge_order_;
+  std::vector<int> local_index_, component_tracks_, component_measurements_;
+  std::vector<double> augmented_;
+  int largest_cluster_ = 0;
+};
+
+}  // namespace sorter::tracking

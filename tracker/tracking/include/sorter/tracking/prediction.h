@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Prediction to the nozzle bar (DESIGN §4, tracking model) and valve scheduling.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "sorter/exchange/nozzle_file.h"
+
+namespace sorter::tracking {
+
+struct NozzleBar {
+  double x = 0.075;     ///< nozzle-bar plane [m]
+  double y_min = -0.09; ///< first valve's left border [m]
+  double y_max = 0.09;  ///< last valve's right border [m]
+  int nozzles = 16;
+
+  double pitch() const { return (y_max - y_min) / nozzles; }
+  /// floor((y - y_min) / pitch), clamped to 0 .. nozzles-1.
+  int nozzle_at(double y) const;
+  void validate() const;  ///< throws std::invalid_argument
+};
+
+/// The filtered state at a track's last measurement.
+struct ExitState {
+  double t = 0.0, x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;
+};
+
+struct BarCrossing {
+  double t = 0.0;  ///< predicted time at the bar [s]
+  double y = 0.0;  ///< predicted y at the bar [m]
+  int nozzle = 0;
+};
+
+/// t = t_k + (bar_x - x_k) / vx, y = y_k + vy (t - t_k). Nothing when vx is below
+/// `min_speed` (the particle would never arrive, or the division would blow up) or the
+/// state is not finite.
+std::optional<BarCrossing> predict_bar_crossing(const ExitState& state, const NozzleBar& bar, double min_speed);
+
+struct ValveParameters {
+  double duration = 0.005;  ///< activation duration d [s]: open t - d/2 to t + d/2
+  int eject_color = 1;      ///< colour class to blow out
+  /// When > 0: also open the neighbouring valve if the predicted y lies within this distance
+  /// [m] of the valve border (a particle of this radius straddles both jets).
+  double neighbor_radius = 0.0;
+};
+
+/// Turns a prediction of the eject colour into valve commands.
+class ValveScheduler {
+public:
+  ValveScheduler(ValveParameters parameters, NozzleBar bar);
+  const ValveParameters& parameters() const noexcept { return parameters_; }
+  /// Appends the commands for one predicted particle of colour `color` (none unless it is
+  /// the eject colour).
+  void schedule(int color, const BarCrossing& crossing, std::vector<exchange::ValveCommand>& out) const;
+
+private:
+  ValveParameters parameters_;
+  NozzleBar bar_;
+};
+
+}  // namespace sorter::tracking

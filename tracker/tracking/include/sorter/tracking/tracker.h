@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The predictive tracker: filter, association, track management, prediction and valve
+// scheduling, one frame at a time. Used alike by `serve` and `replay`.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "sorter/exchange/frame_file.h"
+#include "sorter/exchange/nozzle_file.h"
+#include "sorter/tracking/association.h"
+#include "sorter/tracking/kalman_filter.h"
+#include "sorter/tracking/prediction.h"
+#include "sorter/tracking/track_manager.h"
+
+namespace sorter::tracking {
+
+struct TrackerParameters {
+  ConstantVelocityModel motion;
+  PositionMeasurementModel measurement;
+  AssociationParameters association;
+  TrackManagementParameters management;
+  NozzleBar bar;
+  ValveParameters valves;
+  double min_exit_speed = 0.05;  ///< slower exiting tracks get no prediction [m/s]
+};
+
+/// One row of the predictions CSV (DESIGN §6).
+struct Prediction {
+  long track = 0;
+  int color = 0;
+  double t_exit = 0.0, x_exit = 0.0, y_exit = 0.0, vx = 0.0, vy = 0.0;
+  double t_bar = 0.0, y_bar = 0.0;
+  int nozzle = 0;  ///< the valve at y_bar, whatever the colour (commands say which opened)
+  long last_frame = 0;
+  int last_row = 0;
+};
+
+struct FrameResult {
+  long frame = 0;
+  std::vector<Prediction> predictions;             ///< tracks that left the window in this frame
+  std::vector<exchange::ValveCommand> commands;    ///< valve commands decided on this frame
+  long unpredictable_exits = 0;                    ///< confirmed exits slower than min_exit_speed
+};
+
+class Tracker {
+public:
+  explicit Tracker(const TrackerParameters& parameters);
+  Tracker(const Tracker&) = delete;  // the manager refers to the filter
+  Tracker& operator=(const Tracker&) = delete;
+
+  /// Processes the next frame. Throws std::invalid_argument if its time is not after the
+  /// previous frame's (the tracker's state is unchanged then). The result stays valid until
+  /// the next call.
+  const FrameResult& process(const exchange::Frame& frame);
+
+  const std::vector<Track>& tracks() const noexcept { return manager_.tracks(); }
+  const TrackManager& manager() const noexcept { return manager_; }
+  const GlobalNearestNeighbour& association() const noexcept { return association_; }
+  const TrackerParameters& parameters() const noexcept { return parameters_; }
+
+private:
+  TrackerParameters parameters_;
+  KalmanFilter filter_;
+  GlobalNearestNeighbour association_;
+  TrackManager manager_;
+  ValveScheduler valves_;
+  std::optional<double> last_time_;
+  std::vector<Measurement> measurements_;
+  std::vector<Position> positions_;
+  std::vector<Track> exited_;
+  FrameResult result_;
+};
+
+}  // namespace sorter::tracking

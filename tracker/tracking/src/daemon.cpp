@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/tracking/daemon.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include <boost/filesystem/operations.hpp>
+
+#include "sorter/exchange/exchange_directory.h"
+#include "sorter/exchange/text_format.h"
+
+namespace sorter::tracking {
+
+namespace fs = boost::filesystem;
+using exchange::format_fixed;
+
+namespace {
+
+constexpr int time_decimals = 9;      // 1 ns
+constexpr int position_decimals = 7;  // 0.1 µm, as in the frame files
+constexpr int speed_decimals = 6;     // 1 µm/s
+
+void open_csv(std::ofstream& stream, const std::string& path, const char* header) {
+  if (path.empty()) return;
+  stream.open(path, std::ios::out | std::ios::trunc);
+  if (!stream) throw std::runtime_error("cannot create " + path);
+  stream << header << '\n';
+  stream.flush();
+}
+
+// Runs the tracker on one frame; a time that does not advance is the frame file's error.
+const FrameResult& track_frame(Tracker& tracker, const exchange::Frame& frame, const std::string& source) {
+  try {
+    return tracker.process(frame);
+  } catch (const std::invalid_argument& error) {
+    throw exchange::FormatError(source, 2, error.what());  // line 2 is "time T"
+  }
+}
+
+void account(RunSummary& summary, const exchange::Frame& frame, const FrameResult& result) {
+  ++summary.frames;
+  summary.last_frame = frame.index;
+  summary.detections += static_cast<long>(frame.detections.size());
+  summary.predictions += static_cast<long>(result.predictions.size());
+  summary.commands += static_cast<long>(result.commands.size());
+  summary.unpredictable_exits += result.unpredictable_exits;
+}
+
+// Replay input: frame_<digits>.txt, sorted by frame number.
+std::vector<std::pair<long, fs::path>> list_frames(const fs::path& directory) {
+  if (!fs::is_directory(directory)) throw std::runtime_error(directory.string() + " is not a directory");
+  std::vector<std::pair<long, fs::path>> frames;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory)) {
+    const std::string name = entry.path().filename().string();
+    constexpr std::size_t prefix = 6, suffix = 4;  // "frame_", ".txt"
+    if (name.size() <= prefix + suffix || name.rfind("frame_", 0) != 0 ||
+        name.compare(name.size() - suffix, suffix, ".txt") != 0) {
+      continue;
+    }
+    const std::string digits = name.substr(prefix, name.size() - prefix - suffix);
+    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    if (fs::exists(entry.path().string() + ".lock")) {
+      throw std::runtime_error(entry.path().string() + ".lock exists: the frame is still being written");
+    }
+    frames.emplace_back(std::stol(digits), entry.path());
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path.string(), std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
+}
+
+}  // namespace
+
+ResultWriter::ResultWriter(const std::string& predictions_path, const std::string& commands_path)
+    : predictions_path_(predictions_path), commands_path_(commands_path) {
+  open_csv(predictions_, predictions_path, predictions_header);
+  open_csv(commands_, commands_path, commands_header);
+}
+
+void ResultWriter::write(const FrameResult& result) {
+  if (predictions_.is_open()) {
+    for (const Prediction& p : result.predictions) {
+      predictions_ << p.track << ',' << p.color << ',' << format_fixed(p.t_exit, time_decimals) << ','
+                   << format_fixed(p.x_exit, position_decimals) << ',' << format_fixed(p.y_exit, position_decimals)
+                   << ',' << format_fixed(p.vx, speed_decimals) << ',' << format_fixed(p.vy, speed_decimals) << ','
+                   << format_fixed(p.t_bar, time_decimals) << ',' << format_fixed(p.y_bar, position_decimals) << ','
+                   << p.nozzle << ',' << p.last_frame << ',' << p.last_row << '\n';
+    }
+    predictions_.flush();
+    if (!predictions_) throw std::runtime_error("cannot write " + predictions_path_);
+  }
+  if (commands_.is_open()) {
+    for (const exchange::ValveCommand& c : result.commands) {
+      commands_ << result.frame << ',' << c.valve << ',' << format_fixed(c.t_open, time_decimals) << ','
+                << format_fixed(c.t_close, time_decimals) << '\n';
+    }
+    commands_.flush();
+    if (!commands_) throw std::runtime_error("cannot write " + commands_path_);
+  }
+}
+
+RunError::RunError(const std::string& cause, const RunSummary& summary)
+    : std::runtime_error(cause + "\n  outputs keep everything decided up to " +
+                         (summary.frames > 0 ? "frame " + std::to_string(summary.last_frame) : "the start") +
+                         " (" + std::to_string(summary.predictions) + " predictions, " +
+                         std::to_string(summary.commands) + " commands); the run is incomplete"),
+      summary_(summary) {}
+
+RunSummary run_serve(const DaemonOptions& options) {
+  RunSummary summary;
+  try {
+    Tracker tracker(options.tracker);
+    ResultWriter writer(options.predictions_path, options.commands_path);
+    exchange::ExchangeOptions protocol;
+    protocol.timeout = std::chrono::duration<double>(options.timeout);
+    protocol.valve_count = options.tracker.bar.nozzles;
+    const exchange::ExchangeDirectory directory(options.directory, protocol);
+    for (long k = 0;; ++k) {
+      const std::optional<exchange::Frame> frame = directory.wait_frame_or_end(k);
+      if (!frame) break;
+      const std::string source = (directory.path() / exchange::frame_file_name(k)).string();
+      const FrameResult& result = track_frame(tracker, *frame, source);
+      writer.write(result);
+      directory.write_nozzle_commands(exchange::NozzleCommands{k, result.commands});
+      account(summary, *frame, result);
+    }
+    summary.live_tracks_at_end = static_cast<long>(tracker.tracks().size());
+  } catch (const std::exception& error) {
+    throw RunError(error.what(), summary);
+  }
+  return summary;
+}
+
+RunSummary run_replay(const DaemonOptions& options) {
+  RunSummary summary;
+  try {
+    Tracker tracker(options.tracker);
+    ResultWriter writer(options.predictions_path, options.commands_path);
+    for (const auto& [index, path] : list_frames(options.directory)) {
+      const exchange::Frame frame = exchange::parse_frame(read_text(path), path.string());
+      if (frame.index != index) {
+        throw exchange::FormatError(path.string(), 1, "expected 'frame " + std::to_string(index) +
+                                                          "' as in the file name, found 'frame " +
+                                                          std::to_string(frame.index) + "'");
+      }
+      const FrameResult& result = track_frame(tracker, frame, path.string());
+      writer.write(result);
+      account(summary, frame, result);
+    }
+    summary.live_tracks_at_end = static_cast<long>(tracker.tracks().size());
+  } catch (const std::exception& error) {
+    throw RunError(error.what(), summary);
+  }
+  return summary;
+}
+
+std::string describe(const RunSummary& s) {
+  return std::to_string(s.frames) + " frames, " + std::to_string(s.detections) + " detections, " +
+         std::to_string(s.predictions) + " predictions, " + std::to_string(s.commands) + " valve commands, " +
+         std::to_string(s.unpredictable_exits) + " exits too slow to predict, " + std::to_string(s.live_tracks_at_end) +
+         " tracks still in the window at the end";
+}
+
+}  // namespace sorter::tracking

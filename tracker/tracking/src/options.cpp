@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/tracking/options.h"
+
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "sorter/exchange/text_format.h"
+
+namespace sorter::tracking {
+
+namespace {
+
+struct OptionSpec {
+  const char* name;
+  const char* value_name;  ///< nullptr: a flag without value
+  std::function<std::string(const DaemonOptions&)> default_text;
+  std::function<void(DaemonOptions&, const std::string& name, const std::string& value)> apply;
+  const char* help;
+};
+
+double parse_number(const std::string& name, const std::string& value) {
+  double result = 0.0;
+  const char* first = value.data();
+  const char* last = value.data() + value.size();
+  if (first != last && *first == '+') ++first;
+  const auto [end, error] = std::from_chars(first, last, result);
+  if (value.empty() || error != std::errc() || end != last || !std::isfinite(result)) {
+    throw UsageError("option " + name + ": expected a finite number, found '" + value + "'");
+  }
+  return result;
+}
+
+int parse_integer(const std::string& name, const std::string& value) {
+  int result = 0;
+  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), result);
+  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
+    throw UsageError("option " + name + ": expected an integer, found '" + value + "'");
+  }
+  return result;
+}
+
+std::string number_text(double v) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << v;
+  return out.str();
+}
+
+template <class Get>
+auto number_option(const char* name, const char* value_name, Get get, const char* help) {
+  return OptionSpec{name, value_name, [get](const DaemonOptions& o) { return number_text(get(o)); },
+                    [get](DaemonOptions& o, const std::string& n, const std::string& v) { get(o) = parse_number(n, v); },
+                    help};
+}
+
+template <class Get>
+auto integer_option(const char* name, const char* value_name, Get get, const char* help) {
+  return OptionSpec{name, value_name, [get](const DaemonOptions& o) { return std::to_string(get(o)); },
+                    [get](DaemonOptions& o, const std::string& n, const std::string& v) { get(o) = parse_integer(n, v); },
+                    help};
+}
+
+template <class Get>
+auto path_option(const char* name, Get get, const char* help) {
+  return OptionSpec{name, "FILE", [](const DaemonOptions&) { return std::string("not written"); },
+                    [get](DaemonOptions& o, const std::string&, const std::string& v) { get(o) = v; }, help};
+}
+
+const std::vector<OptionSpec>& option_table() {
+  static const std::vector<OptionSpec> table = {
+      // Geometry and valves (DESIGN §2, §4).
+      number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.bar.x; },
+                    "x of the nozzle-bar plane, behind the belt end at x = 0"),
+      number_option("--window-x-max", "M", [](auto& o) -> auto& { return o.tracker.management.window_x_max; },
+                    "downstream edge of the camera window; a missed track predicted beyond it has left"),
+      integer_option("--nozzles", "N", [](auto& o) -> auto& { return o.tracker.bar.nozzles; },
+                     "number of valves across the belt"),
+      number_option("--y-min", "M", [](auto& o) -> auto& { return o.tracker.bar.y_min; },
+                    "left border of valve 0"),
+      number_option("--y-max", "M", [](auto& o) -> auto& { return o.tracker.bar.y_max; },
+                    "right border of the last valve"),
+      number_option("--duration", "S", [](auto& o) -> auto& { return o.tracker.valves.duration; },
+                    "valve activation duration d: open t - d/2 to t + d/2 (paper base case 5 ms)"),
+      integer_option("--eject-color", "C", [](auto& o) -> auto& { return o.tracker.valves.eject_color; },
+                     "colour class to eject (majority over the track's measurements)"),
+      number_option("--neighbor-radius", "M", [](auto& o) -> auto& { return o.tracker.valves.neighbor_radius; },
+                    "also open the neighbouring valve when the predicted y is within M of a valve border (0: off)"),
+      // Filter.
+      number_option("--measurement-sigma", "M", [](auto& o) -> auto& { return o.tracker.measurement.sigma; },
+                    "standard deviation of a measured centre, per axis (a realistic camera's)"),
+      number_option("--accel-density-x", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_x; },
+                    "white-noise acceleration spectral density along x [m^2/s^3]"),
+      number_option("--accel-density-y", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_y; },
+                    "white-noise acceleration spectral density along y [m^2/s^3]"),
+      number_option("--belt-speed", "V", [](auto& o) -> auto& { return o.tracker.management.belt_speed; },
+                    "initial vx of new tracks until confirmed tracks have exited [m/s]"),
+      number_option("--init-speed-sigma-x", "V", [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_x; },
+                    "uncertainty of a new track's vx [m/s]"),
+      number_option("--init-speed-sigma-y", "V", [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_y; },
+                    "uncertainty of a new track's vy = 0 [m/s]"),
+      integer_option("--speed-history", "N", [](auto& o) -> auto& { return o.tracker.management.speed_history; },
+                     "new tracks start at the median vx of the last N exited confirmed tracks"),
+      // Association and track management.
+      number_option("--gate", "G", [](auto& o) -> auto& { return o.tracker.association.gate; },
+                    "chi-square gate on the squared Mahalanobis distance (13.8155: 99.9 %, 2 dof)"),
+      number_option("--miss-cost", "C", [](auto& o) -> auto& { return o.tracker.association.miss_cost; },
+                    "cost of a track without measurement in a frame"),
+      number_option("--birth-cost", "C", [](auto& o) -> auto& { return o.tracker.association.birth_cost; },
+                    "cost of starting a track from a measurement"),
+      integer_option("--confirm-hits", "N", [](auto& o) -> auto& { return o.tracker.management.confirm_hits; },
+                     "measurements before a track is confirmed (only confirmed tracks predict)"),
+      integer_option("--max-misses", "N", [](auto& o) -> auto& { return o.tracker.management.max_misses; },
+                     "consecutive misses inside the window after which a confirmed track is dropped"),
+      number_option("--min-exit-speed", "V", [](auto& o) -> auto& { return o.tracker.min_exit_speed; },
+                    "exiting tracks slower than this along x get no prediction [m/s]"),
+      // Outputs and protocol.
+      path_option("--predictions", [](auto& o) -> auto& { return o.predictions_path; },
+                  "CSV of predictions (DESIGN §6)"),
+      path_option("--commands", [](auto& o) -> auto& { return o.commands_path; },
+                  "CSV of valve commands (DESIGN §6)"),
+      number_option("--timeout", "S", [](auto& o) -> auto& { return o.timeout; },
+                    "serve: give up after waiting this long for the next frame"),
+      OptionSpec{"--quiet", nullptr, [](const DaemonOptions&) { return std::string("off"); },
+                 [](DaemonOptions& o, const std::string&, const std::string&) { o.quiet = true; },
+                 "no summary on standard error"},
+  };
+  return table;
+}
+
+const OptionSpec* find_option(const std::string& name) {
+  for (const OptionSpec& spec : option_table()) {
+    if (name == spec.name) return &spec;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string usage_text() {
+  std::ostringstream out;
+  out << "usage: sorter-tracker serve EXCH_DIR [options]\n"
+         "       sorter-tracker replay FRAMES_DIR [options]\n"
+         "       sorter-tracker --help\n\n"
+         "serve   answers every frame_%08d.txt the DEM publishes in EXCH_DIR with nozzles_%08d.txt\n"
+         "        (lock-step, DESIGN section 5) and exits 0 when the DEM publishes 'end'.\n"
+         "replay  tracks the frame_*.txt files of FRAMES_DIR in frame order, offline.\n"
+         "Both give identical predictions and commands on the same frames. Units: m, s.\n\n"
+         "options (default in brackets):\n";
+  const DaemonOptions defaults;
+  for (const OptionSpec& spec : option_table()) {
+    std::string left = std::string("  ") + spec.name + (spec.value_name ? std::string(" ") + spec.value_name : "");
+    if (left.size() < 28) left.resize(28, ' ');
+    out << left << spec.help << " [" << spec.default_text(defaults) << "]\n";
+  }
+  out << "\n--miss-cost and --birth-cost default to half the gate, so any gated pair is preferred\n"
+         "to a miss plus a birth.\n";
+  return out.str();
+}
+
+DaemonOptions parse_command_line(const std::vector<std::string>& arguments) {
+  DaemonOptions options;
+  bool miss_given = false, birth_given = false;
+  std::vector<std::string> positional;
+  for (std::size_t k = 0; k < arguments.size(); ++k) {
+    const std::string& argument = arguments[k];
+    if (argument == "--help" || argument == "-h") {
+      options.mode = Mode::help;
+      return options;
+    }
+    if (argument.rfind("--", 0) != 0) {
+      positional.push_back(argument);
+      continue;
+    }
+    const std::size_t equals = argument.find('=');
+    const std::string name = argument.substr(0, equals);
+    const OptionSpec* spec = find_option(name);
+    if (!spec) throw UsageError("unknown option " + name + " (see sorter-tracker --help)");
+    std::string value;
+    if (spec->value_name) {
+      if (equals != std::string::npos) {
+        value = argument.substr(equals + 1);
+      } else if (k + 1 < arguments.size()) {
+        value = arguments[++k];
+      } else {
+        throw UsageError("option " + name + " needs a value " + spec->value_name);
+      }
+    } else if (equals != std::string::npos) {
+      throw UsageError("option " + name + " takes no value");
+    }
+    spec->apply(options, name, value);
+    miss_given |= name == "--miss-cost";
+    birth_given |= name == "--birth-cost";
+  }
+  if (!miss_given) options.tracker.association.miss_cost = options.tracker.association.gate / 2.0;
+  if (!birth_given) options.tracker.association.birth_cost = options.tracker.association.gate / 2.0;
+
+  if (positional.empty()) throw UsageError("missing mode: serve EXCH_DIR or replay FRAMES_DIR (see --help)");
+  if (positional[0] == "serve") {
+    options.mode = Mode::serve;
+  } else if (positional[0] == "replay") {
+    options.mode = Mode::replay;
+  } else {
+    throw UsageError("unknown mode '" + positional[0] + "': expected serve or replay");
+  }
+  if (positional.size() != 2) throw UsageError("expected exactly one directory after " + positional[0]);
+  options.directory = positional[1];
+  if (!(options.timeout > 0.0)) throw UsageError("option --timeout: expected a positive number of seconds");
+  return options;
+}
+
+}  // namespace sorter::tracking

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/tracking/tracker.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sorter/exchange/text_format.h"
+
+namespace sorter::tracking {
+
+Tracker::Tracker(const TrackerParameters& parameters)
+    : parameters_(parameters),
+      filter_(parameters.motion, parameters.measurement),
+      association_(parameters.association),
+      manager_(parameters.management, filter_),
+      valves_(parameters.valves, parameters.bar) {
+  if (!(parameters_.min_exit_speed > 0.0)) throw std::invalid_argument("minimum exit speed must be > 0");
+}
+
+const FrameResult& Tracker::process(const exchange::Frame& frame) {
+  if (!std::isfinite(frame.time)) throw std::invalid_argument("frame time is not finite");
+  if (last_time_ && !(frame.time > *last_time_)) {
+    throw std::invalid_argument("expected a time after " + exchange::format_fixed(*last_time_, 9) +
+                                " s (the previous frame's), found " + exchange::format_fixed(frame.time, 9));
+  }
+  measurements_.resize(frame.detections.size());
+  positions_.resize(frame.detections.size());
+  for (std::size_t m = 0; m < frame.detections.size(); ++m) {
+    const exchange::Detection& d = frame.detections[m];
+    if (!std::isfinite(d.x) || !std::isfinite(d.y)) throw std::invalid_argument("non-finite detection");
+    positions_[m] << d.x, d.y;
+    measurements_[m] = {positions_[m], d.color};
+  }
+
+  last_time_ = frame.time;
+
+  const std::vector<Innovation>& innovations = manager_.predict(frame.time);
+  const std::vector<int>& measurement_of_track = association_.associate(innovations, positions_);
+  exited_.clear();
+  manager_.apply(frame.index, frame.time, measurements_, measurement_of_track, association_.track_of_measurement(),
+                 exited_);
+
+  result_.frame = frame.index;
+  result_.predictions.clear();
+  result_.commands.clear();
+  result_.unpredictable_exits = 0;
+  for (const Track& track : exited_) {
+    const ExitState state{track.last_time, track.estimate.mean(0), track.estimate.mean(2), track.estimate.mean(1),
+                          track.estimate.mean(3)};
+    const std::optional<BarCrossing> crossing =
+        predict_bar_crossing(state, parameters_.bar, parameters_.min_exit_speed);
+    if (!crossing) {
+      ++result_.unpredictable_exits;
+      continue;
+    }
+    Prediction p;
+    p.track = track.id;
+    p.color = track.majority_color();
+    p.t_exit = state.t;
+    p.x_exit = state.x;
+    p.y_exit = state.y;
+    p.vx = state.vx;
+    p.vy = state.vy;
+    p.t_bar = crossing->t;
+    p.y_bar = crossing->y;
+    p.nozzle = crossing->nozzle;
+    p.last_frame = track.last_frame;
+    p.last_row = track.last_row;
+    result_.predictions.push_back(p);
+    valves_.schedule(p.color, *crossing, result_.commands);
+  }
+  return result_;
+}
+
+}  // namespace sorter::tracking
