@@ -60,7 +60,7 @@ Estimate KalmanFilter::predict(const Estimate& estimate, double dt) const {
   Estimate out;
   out.mean = a * estimate.mean;
   out.covariance = a * estimate.covariance * a.transpose() + motion_.process_noise(dt);
-  out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
+  out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
   require_finite_covariance(out.covariance, "Kalman prediction");
   return out;
 }
@@ -95,7 +95,7 @@ Estimate KalmanFilter::update(const Estimate& estimate, const Innovation& s, con
   i_kh.col(x_index) -= k.col(0);
   i_kh.col(y_index) -= k.col(1);
   out.covariance = i_kh * p * i_kh.transpose() + k * measurement_.noise() * k.transpose();
-  out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
+  out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
   require_finite_covariance(out.covariance, "Kalman update");
   return out;
 }

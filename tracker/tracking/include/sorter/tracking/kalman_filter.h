@@ -22,8 +22,8 @@ struct Estimate {
 /// The discretisation is exact for any dt: Q = q [[dt^3/3, dt^2/2], [dt^2/2, dt]] per axis,
 /// the covariance of the integrated acceleration noise over dt (paper eq. 14: B w).
 struct ConstantVelocityModel {
-  double acceleration_density_x = 0.1;  ///< q_x [m^2/s^3]
-  double acceleration_density_y = 0.1;  ///< q_y [m^2/s^3]
+  double acceleration_density_x = 0.01;  ///< q_x [m^2/s^3]
+  double acceleration_density_y = 0.01;  ///< q_y [m^2/s^3]
 
   /// The transition matrix A of eq. 15 for the step dt [s].
   static Covariance transition(double dt);

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End to end on the synthetic belt: tracking against the line-scan baseline (DESIGN §4, §8).
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "sorter/tracking/tracker.h"
+#include "synthetic_belt.h"
+
+using namespace sorter::tracking;
+using testing::BeltScene;
+using testing::BeltSceneParameters;
+using testing::box_statistics;
+
+namespace {
+
+struct Deviations {
+  std::vector<double> tracking_time_ms, tracking_y_mm, line_scan_time_ms, line_scan_y_mm;
+  long predictions = 0, matched_particles = 0, crossed_particles = 0, wrong_color = 0, duplicates = 0;
+};
+
+Deviations run_scene(const BeltSceneParameters& p, TrackerParameters tracker_parameters) {
+  const BeltScene scene = testing::make_belt_scene(p);
+  Tracker tracker(tracker_parameters);
+  Deviations out;
+  std::vector<int> predictions_of_particle(scene.particles.size(), 0);
+  for (const auto& frame : scene.frames) {
+    for (const Prediction& prediction : tracker.process(frame).predictions) {
+      ++out.predictions;
+      // The evaluator's view: last_frame/last_row name the measurement, the scene knows its particle.
+      const int particle = scene.particle_of_row.at(prediction.last_frame).at(prediction.last_row);
+      const auto& s = scene.particles[particle];
+      if (predictions_of_particle[particle]++ > 0) {
+        ++out.duplicates;
+        continue;
+      }
+      if (prediction.color != s.color) ++out.wrong_color;
+      out.tracking_time_ms.push_back((s.t_bar - prediction.t_bar) * 1e3);  // actual - predicted
+      out.tracking_y_mm.push_back((s.y_bar - prediction.y_bar) * 1e3);
+    }
+  }
+  // Line scan: exact belt-end crossing, every particle at the preliminary run's mean speed.
+  const double v_pr = testing::mean_end_speed(scene);
+  const double last_frame_time = scene.frames.back().time;
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    const auto& s = scene.particles[i];
+    if (s.t_end > last_frame_time - 0.02) continue;  // still on the belt when the frames stop
+    ++out.crossed_particles;
+    if (predictions_of_particle[i] > 0) ++out.matched_particles;
+    out.line_scan_time_ms.push_back((s.t_bar - (s.t_end + p.bar_x / v_pr)) * 1e3);
+    out.line_scan_y_mm.push_back((s.y_bar - s.y_end) * 1e3);
+  }
+  return out;
+}
+
+void print(const char* name, const std::vector<double>& values) {
+  const auto b = box_statistics(values);
+  std::cout << name << ": median " << b.median << ", box [" << b.q1 << ", " << b.q3 << "], whiskers ["
+            << b.whisker_low << ", " << b.whisker_high << "]\n";
+}
+
+}  // namespace
+
+TEST_CASE("tracking predicts the nozzle-bar time far better than line scan", "[scene]") {
+  BeltSceneParameters p;
+  p.seed = 11;
+  const Deviations d = run_scene(p, TrackerParameters{});
+  print("tracking time [ms]", d.tracking_time_ms);
+  print("line scan time [ms]", d.line_scan_time_ms);
+  print("tracking y [mm]", d.tracking_y_mm);
+  print("line scan y [mm]", d.line_scan_y_mm);
+  std::cout << d.predictions << " predictions for " << d.crossed_particles << " particles, " << d.duplicates
+            << " duplicates, " << d.wrong_color << " wrong colour\n";
+
+  REQUIRE(d.crossed_particles > 800);
+  // Nearly every particle gets exactly one prediction, with its own colour.
+  CHECK(static_cast<double>(d.matched_particles) >= 0.97 * static_cast<double>(d.crossed_particles));
+  CHECK(static_cast<double>(d.duplicates) <= 0.01 * static_cast<double>(d.crossed_particles));
+  CHECK(static_cast<double>(d.wrong_color) <= 0.01 * static_cast<double>(d.crossed_particles));
+
+  const auto tracking = box_statistics(d.tracking_time_ms);
+  const auto line_scan = box_statistics(d.line_scan_time_ms);
+  CHECK(tracking.iqr * 4.0 < line_scan.iqr);
+  CHECK(std::fabs(tracking.median) < 0.5);
+  // The paper's tracking range is about +-1.4 ms, line scan about +-8 ms.
+  CHECK(tracking.whisker_low > -1.4);
+  CHECK(tracking.whisker_high < 1.4);
+  CHECK(box_statistics(d.tracking_y_mm).iqr * 4.0 < box_statistics(d.line_scan_y_mm).iqr);
+}

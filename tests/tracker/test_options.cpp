@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The command line: defaults as in DESIGN §2/§4/§6, every option parsed, errors named.
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "sorter/tracking/options.h"
+
+using namespace sorter::tracking;
+
+TEST_CASE("defaults follow DESIGN", "[options]") {
+  const DaemonOptions o = parse_command_line({"replay", "frames"});
+  CHECK(o.mode == Mode::replay);
+  CHECK(o.directory == "frames");
+  CHECK(o.tracker.bar.x == 0.075);
+  CHECK(o.tracker.management.window_x_max == 0.0);
+  CHECK(o.tracker.bar.nozzles == 16);
+  CHECK(o.tracker.bar.y_min == -0.09);
+  CHECK(o.tracker.bar.y_max == 0.09);
+  CHECK(o.tracker.valves.duration == 0.005);
+  CHECK(o.tracker.valves.eject_color == 1);
+  CHECK(o.tracker.measurement.sigma == 3e-4);
+  CHECK(o.tracker.management.belt_speed == 1.1);
+  CHECK(o.tracker.association.miss_cost == Approx(o.tracker.association.gate / 2));
+  CHECK(o.timeout == 60.0);
+  CHECK(o.predictions_path.empty());
+}
+
+TEST_CASE("options are parsed in both spellings", "[options]") {
+  const DaemonOptions o = parse_command_line({"--bar-x", "0.08", "serve", "--window-x-max=-0.001", "exch",
+                                              "--nozzles", "8", "--y-min", "-0.05", "--y-max=0.05",
+                                              "--duration", "0.0025", "--eject-color", "2", "--gate", "9",
+                                              "--measurement-sigma", "2e-4", "--accel-density-x", "0.5",
+                                              "--accel-density-y", "0.25", "--predictions", "p.csv",
+                                              "--commands=c.csv", "--timeout", "5", "--quiet"});
+  CHECK(o.mode == Mode::serve);
+  CHECK(o.directory == "exch");
+  CHECK(o.tracker.bar.x == 0.08);
+  CHECK(o.tracker.management.window_x_max == -0.001);
+  CHECK(o.tracker.bar.nozzles == 8);
+  CHECK(o.tracker.bar.y_min == -0.05);
+  CHECK(o.tracker.bar.y_max == 0.05);
+  CHECK(o.tracker.valves.duration == 0.0025);
+  CHECK(o.tracker.valves.eject_color == 2);
+  CHECK(o.tracker.association.gate == 9.0);
+  CHECK(o.tracker.association.birth_cost == 4.5);  // follows the gate
+  CHECK(o.tracker.measurement.sigma == 2e-4);
+  CHECK(o.tracker.motion.acceleration_density_x == 0.5);
+  CHECK(o.tracker.motion.acceleration_density_y == 0.25);
+  CHECK(o.predictions_path == "p.csv");
+  CHECK(o.commands_path == "c.csv");
+  CHECK(o.timeout == 5.0);
+  CHECK(o.quiet);
+}
+
+TEST_CASE("bad command lines are refused with the offending argument", "[options]") {
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--bar-y", "1"}), Catch::Contains("--bar-y"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--bar-x", "fast"}), Catch::Contains("'fast'"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--bar-x", "nan"}), Catch::Contains("finite"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--nozzles", "1.5"}), Catch::Contains("integer"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--duration"}), Catch::Contains("needs a value"));
+  CHECK_THROWS_WITH(parse_command_line({"watch", "d"}), Catch::Contains("'watch'"));
+  CHECK_THROWS_WITH(parse_command_line({"replay"}), Catch::Contains("one directory"));
+  CHECK_THROWS_AS(parse_command_line({}), UsageError);
+  CHECK(parse_command_line({"serve", "d", "--help"}).mode == Mode::help);
+}
+
+TEST_CASE("help lists every option with its default", "[options]") {
+  const std::string help = usage_text();
+  for (const char* option : {"--bar-x", "--window-x-max", "--nozzles", "--y-min", "--y-max", "--duration",
+                             "--eject-color", "--measurement-sigma", "--accel-density-x", "--accel-density-y",
+                             "--gate", "--predictions", "--commands", "--timeout"}) {
+    CHECK_THAT(help, Catch::Contains(option));
+  }
+  CHECK_THAT(help, Catch::Contains("[0.075]"));
+  CHECK_THAT(help, Catch::Contains("[0.005]"));
+}

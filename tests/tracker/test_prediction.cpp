@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Prediction to the nozzle bar (DESIGN §4) and valve commands, by hand.
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "sorter/tracking/prediction.h"
+
+using namespace sorter::tracking;
+using sorter::exchange::ValveCommand;
+
+TEST_CASE("nozzle index is floor((y + 0.09) / p) clamped", "[prediction]") {
+  const NozzleBar bar;
+  const double p = 0.18 / 16.0;
+  CHECK(bar.pitch() == Approx(0.01125));
+  CHECK(bar.nozzle_at(-0.09) == 0);
+  CHECK(bar.nozzle_at(-0.09 + p - 1e-9) == 0);
+  CHECK(bar.nozzle_at(-0.09 + p + 1e-9) == 1);
+  CHECK(bar.nozzle_at(0.0) == 8);
+  CHECK(bar.nozzle_at(-0.2) == 0);
+  CHECK(bar.nozzle_at(0.09) == 15);
+  CHECK(bar.nozzle_at(0.5) == 15);
+}
+
+TEST_CASE("bar crossing from the last filtered state", "[prediction]") {
+  const NozzleBar bar;
+  // t = 0.2 + (0.075 + 0.002) / 1.1 = 0.27; y = 0.01 + 0.05 * 0.07 = 0.0135.
+  const auto c = predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 1.1, 0.05}, bar, 0.05);
+  REQUIRE(c);
+  CHECK(c->t == Approx(0.27));
+  CHECK(c->y == Approx(0.0135));
+  CHECK(c->nozzle == 9);  // (0.0135 + 0.09) / 0.01125 = 9.2
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 0.01, 0.0}, bar, 0.05));
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, -1.0, 0.0}, bar, 0.05));
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, std::nan(""), 1.0, 0.0}, bar, 0.05));
+}
+
+TEST_CASE("valves open d/2 either side, only for the eject colour", "[prediction]") {
+  const NozzleBar bar;
+  const ValveScheduler valves(ValveParameters{0.005, 1, 0.0}, bar);
+  std::vector<ValveCommand> out;
+  valves.schedule(0, BarCrossing{0.3150, 0.0, 8}, out);
+  CHECK(out.empty());
+  valves.schedule(1, BarCrossing{0.3150, 0.0, 8}, out);
+  REQUIRE(out.size() == 1);
+  CHECK(out[0].valve == 8);
+  CHECK(out[0].t_open == Approx(0.3125));
+  CHECK(out[0].t_close == Approx(0.3175));
+}
+
+TEST_CASE("the neighbour valve opens near a border when asked", "[prediction]") {
+  const NozzleBar bar;
+  const ValveScheduler valves(ValveParameters{0.005, 1, 0.002}, bar);
+  std::vector<ValveCommand> out;
+  const double border = -0.09 + 8 * bar.pitch();
+  valves.schedule(1, BarCrossing{0.3, border + 0.001, 8}, out);  // 1 mm right of valve 8's left border
+  REQUIRE(out.size() == 2);
+  CHECK(out[1].valve == 7);
+  out.clear();
+  valves.schedule(1, BarCrossing{0.3, border + bar.pitch() - 0.0015, 8}, out);
+  REQUIRE(out.size() == 2);
+  CHECK(out[1].valve == 9);
+  out.clear();
+  valves.schedule(1, BarCrossing{0.3, border + 0.5 * bar.pitch(), 8}, out);
+  CHECK(out.size() == 1);
+  out.clear();
+  valves.schedule(1, BarCrossing{0.3, -0.0895, 0}, out);  // no valve left of 0
+  CHECK(out.size() == 1);
+}
+
+TEST_CASE("bad valve parameters are refused", "[prediction]") {
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.0, 1, 0.0}, NozzleBar{}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.005, 1, -1.0}, NozzleBar{}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.075, 0.09, -0.09, 16}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.075, -0.09, 0.09, 0}), std::invalid_argument);
+}

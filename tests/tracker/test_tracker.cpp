@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The tracker as a whole on small hand-made scenes: crossing targets, empty and crowded frames.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "sorter/tracking/tracker.h"
+
+using namespace sorter::tracking;
+using sorter::exchange::Detection;
+using sorter::exchange::Frame;
+
+namespace {
+
+Frame frame_at(long k, double t, std::vector<Detection> detections) {
+  Frame f;
+  f.index = k;
+  f.time = t;
+  f.detections = std::move(detections);
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("crossing targets keep their identities", "[tracker]") {
+  // Two particles cross in an X at 200 Hz: red from y = -8 mm moving +0.2 m/s, blue from
+  // +8 mm moving -0.2 m/s; their centres come within 0.5 mm near x = -0.05. After the
+  // crossing each track must still carry its own colour and predict its own side.
+  Tracker tracker{TrackerParameters{}};
+  const double dt = 0.005, x0 = -0.094, v = 1.1, vy = 0.2, y0 = 0.008;
+  std::vector<Prediction> predictions;
+  for (long k = 0; k < 30; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    std::vector<Detection> detections;
+    const double x = x0 + v * t;
+    if (x <= 0.0) {
+      Detection red{x, -y0 + vy * t, 1};
+      Detection blue{x + 0.0005, y0 - vy * t, 0};
+      // Alternate the order so the row position carries no identity.
+      if (k % 2) std::swap(red, blue);
+      detections = {red, blue};
+    }
+    for (const Prediction& p : tracker.process(frame_at(k, t, detections)).predictions) predictions.push_back(p);
+  }
+  REQUIRE(predictions.size() == 2);
+  for (const Prediction& p : predictions) {
+    const double t_cross = (0.075 - x0 - (p.color == 0 ? 0.0005 : 0.0)) / v;
+    const double y_true = p.color == 1 ? -y0 + vy * t_cross : y0 - vy * t_cross;
+    CHECK(p.t_bar == Approx(t_cross).margin(2e-4));
+    CHECK(p.y_bar == Approx(y_true).margin(1e-3));
+    CHECK(p.vy == Approx(p.color == 1 ? vy : -vy).margin(0.01));
+  }
+}
+
+TEST_CASE("empty frames and a frame crowded with particles are normal", "[tracker]") {
+  Tracker tracker{TrackerParameters{}};
+  CHECK(tracker.process(frame_at(0, 0.0, {})).predictions.empty());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(-0.1, 0.0), y(-0.09, 0.09);
+  std::vector<Detection> crowd(5000);
+  for (Detection& d : crowd) d = Detection{x(rng), y(rng), 0};
+  tracker.process(frame_at(1, 0.005, crowd));
+  CHECK(tracker.tracks().size() == 5000);
+  const FrameResult& next = tracker.process(frame_at(2, 0.010, {}));
+  CHECK(next.predictions.empty());  // tentative tracks never predict
+  CHECK(tracker.tracks().empty());
+}
+
+TEST_CASE("time must advance, and a refused frame leaves the tracker unchanged", "[tracker]") {
+  Tracker tracker{TrackerParameters{}};
+  tracker.process(frame_at(0, 0.100, {Detection{-0.05, 0.0, 1}}));
+  CHECK_THROWS_WITH(tracker.process(frame_at(1, 0.100, {})), Catch::Contains("expected a time after"));
+  CHECK_THROWS_AS(tracker.process(frame_at(1, 0.095, {})), std::invalid_argument);
+  CHECK(tracker.tracks().size() == 1);
+  tracker.process(frame_at(1, 0.105, {Detection{-0.0445, 0.0, 1}}));
+  CHECK(tracker.tracks().size() == 1);
+  CHECK(tracker.tracks()[0].hits == 2);
+}
