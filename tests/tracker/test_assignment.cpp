@@ -161,3 +161,45 @@ TEST_CASE("assignment on larger random matrices agrees with a permutation-invari
   for (int i = 0; i < n; ++i) std::copy_n(&c[order[i] * n], n, &shuffled[i * n]);
   CHECK(solver.solve(CostView{shuffled.data(), n, n}).cost == Approx(base + 3.0).margin(1e-9));
 }
+
+TEST_CASE("sparse row assignment matches the dense solver and refuses infeasible rows", "[assignment]") {
+  using sorter::tracking::SparseRowAssignmentSolver;
+  using sorter::tracking::SparseRows;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> real(-3.0, 5.0);
+  std::bernoulli_distribution present(0.4);
+  SparseRowAssignmentSolver sparse;
+  AssignmentSolver dense;
+  for (int repeat = 0; repeat < 2000; ++repeat) {
+    const int rows = 1 + repeat % 6, cols = rows + repeat % 4;
+    std::vector<double> c(static_cast<std::size_t>(rows) * cols, forbidden);
+    SparseRows p;
+    p.rows = rows;
+    p.cols = cols;
+    p.row_start.push_back(0);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        if (j == i || present(rng)) {  // the diagonal keeps a full row assignment possible
+          c[static_cast<std::size_t>(i) * cols + j] = real(rng);
+          p.column.push_back(j);
+          p.cost.push_back(c[static_cast<std::size_t>(i) * cols + j]);
+        }
+      }
+      p.row_start.push_back(static_cast<int>(p.column.size()));
+    }
+    const std::vector<int> columns = sparse.solve(p);
+    double cost = 0.0;
+    std::vector<bool> used(cols, false);
+    for (int i = 0; i < rows; ++i) {
+      REQUIRE(columns[i] >= 0);
+      REQUIRE_FALSE(used[columns[i]]);
+      used[columns[i]] = true;
+      cost += c[static_cast<std::size_t>(i) * cols + columns[i]];
+    }
+    const Assignment& expected = dense.solve(CostView{c.data(), rows, cols});
+    REQUIRE(expected.size == rows);
+    REQUIRE(cost == Approx(expected.cost).margin(1e-9));
+  }
+  SparseRows two_rows_one_column{2, 1, {0, 1, 2}, {0, 0}, {1.0, 2.0}};
+  CHECK_THROWS_WITH(sparse.solve(two_rows_one_column), Catch::Contains("cannot be assigned"));
+}

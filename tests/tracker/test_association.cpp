@@ -93,11 +93,13 @@ TEST_CASE("gating: nothing outside the chi-square gate is assigned", "[associati
 }
 
 TEST_CASE("association matches brute force on random crowded scenes", "[association]") {
+  // dense_cluster_limit 0 sends every cluster to the sparse solver, 1000 every one to the dense.
+  const int limit = GENERATE(0, 1000);
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> position(0.0, 4.0);
   std::uniform_real_distribution<double> variance(0.2, 1.5);
   std::uniform_int_distribution<int> count(0, 6);
-  GlobalNearestNeighbour gnn(AssociationParameters{9.0, 3.0, 4.0});
+  GlobalNearestNeighbour gnn(AssociationParameters{9.0, 3.0, 4.0, limit});
   for (int repeat = 0; repeat < 3000; ++repeat) {
     std::vector<Innovation> tracks(count(rng));
     for (Innovation& s : tracks) {
@@ -113,10 +115,33 @@ TEST_CASE("association matches brute force on random crowded scenes", "[associat
     std::vector<bool> used(measurements.size(), false);
     double best = 1e300;
     search(tracks, measurements, gnn.parameters(), 0, current, used, best);
-    INFO("repeat " << repeat);
+    INFO("limit " << limit << " repeat " << repeat);
     for (std::size_t t = 0; t < tracks.size(); ++t) {
       if (assigned[t] >= 0) REQUIRE(tracks[t].squared_distance(measurements[assigned[t]]) <= gnn.parameters().gate);
     }
     REQUIRE(total_cost(tracks, measurements, assigned, gnn.parameters()) == Approx(best).margin(1e-9));
+  }
+}
+
+TEST_CASE("dense and sparse cluster solvers agree on large crowded frames", "[association]") {
+  // 400 tracks and 420 measurements in a small square: gates percolate into big clusters.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> position(0.0, 30.0);
+  std::normal_distribution<double> jitter(0.0, 0.7);
+  for (int repeat = 0; repeat < 5; ++repeat) {
+    std::vector<Innovation> tracks(400);
+    std::vector<Position> measurements;
+    for (Innovation& s : tracks) {
+      s = innovation_at(position(rng), position(rng), 1.0);
+      if (measurements.size() < 380) measurements.emplace_back(s.predicted.x() + jitter(rng), s.predicted.y() + jitter(rng));
+    }
+    while (measurements.size() < 420) measurements.emplace_back(position(rng), position(rng));
+    GlobalNearestNeighbour dense(AssociationParameters{13.8155, 6.9, 6.9, 1 << 20});
+    GlobalNearestNeighbour sparse(AssociationParameters{13.8155, 6.9, 6.9, 0});
+    const std::vector<int> a = dense.associate(tracks, measurements);
+    const std::vector<int> b = sparse.associate(tracks, measurements);
+    REQUIRE(dense.largest_cluster() > 40);
+    CHECK(total_cost(tracks, measurements, a, dense.parameters()) ==
+          Approx(total_cost(tracks, measurements, b, sparse.parameters())).margin(1e-9));
   }
 }

@@ -287,3 +287,94 @@ const Assignment& AssignmentSolver::solve(const CostView& costs) {
 }
 
 }  // namespace sorter::tracking
+
+namespace sorter::tracking {
+
+const std::vector<int>& SparseRowAssignmentSolver::solve(const SparseRows& p) {
+  if (p.rows < 0 || p.cols < 0 || p.row_start.size() != static_cast<std::size_t>(p.rows) + 1 ||
+      p.row_start.front() != 0 || p.column.size() != static_cast<std::size_t>(p.row_start.back()) ||
+      p.cost.size() != p.column.size()) {
+    throw std::invalid_argument("sparse assignment: malformed problem");
+  }
+  for (std::size_t k = 0; k < p.column.size(); ++k) {
+    if (p.column[k] < 0 || p.column[k] >= p.cols) throw std::invalid_argument("sparse assignment: column out of range");
+    if (!(std::fabs(p.cost[k]) <= largest_cost)) throw std::invalid_argument("sparse assignment: cost not finite");
+  }
+  column_of_row_.assign(p.rows, -1);
+  row_of_column_.assign(p.cols, -1);
+  price_.assign(p.cols, 0.0);
+  distance_.assign(p.cols, 0.0);
+  predecessor_.assign(p.cols, -1);
+  reached_.assign(p.cols, 0);
+  done_.assign(p.cols, 0);
+
+  // Invariant (dual feasibility): for an assigned row i, c(i, j) - v(j) >= c(i, x(i)) - v(x(i))
+  // on all its edges, so reduced costs seen by Dijkstra are never negative.
+  const auto by_distance = [](const std::pair<double, int>& a, const std::pair<double, int>& b) { return a > b; };
+  for (int start = 0; start < p.rows; ++start) {
+    touched_.clear();
+    settled_.clear();
+    heap_.clear();
+    const auto relax = [&](int j, double d, int from_row) {
+      if (done_[j]) return;
+      if (!reached_[j]) {
+        reached_[j] = 1;
+        touched_.push_back(j);
+      } else if (!(d < distance_[j])) {
+        return;
+      }
+      distance_[j] = d;
+      predecessor_[j] = from_row;
+      heap_.emplace_back(d, j);
+      std::push_heap(heap_.begin(), heap_.end(), by_distance);
+    };
+    for (int k = p.row_start[start]; k < p.row_start[start + 1]; ++k) {
+      relax(p.column[k], p.cost[k] - price_[p.column[k]], start);
+    }
+    int end_column = -1;
+    double final_distance = 0.0;
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), by_distance);
+      const auto [d, j] = heap_.back();
+      heap_.pop_back();
+      if (done_[j] || d > distance_[j]) continue;  // a stale entry
+      done_[j] = 1;
+      if (row_of_column_[j] < 0) {
+        end_column = j;
+        final_distance = d;
+        break;
+      }
+      settled_.push_back(j);
+      // Continue through the row that holds j: its reduced costs relative to j.
+      const int i = row_of_column_[j];
+      double held = 0.0;
+      for (int k = p.row_start[i]; k < p.row_start[i + 1]; ++k) {
+        if (p.column[k] == j) held = p.cost[k] - price_[j];
+      }
+      for (int k = p.row_start[i]; k < p.row_start[i + 1]; ++k) {
+        const int next = p.column[k];
+        if (next != j) relax(next, d + (p.cost[k] - price_[next]) - held, i);
+      }
+    }
+    if (end_column < 0) {
+      throw std::runtime_error("sparse assignment: row " + std::to_string(start) + " cannot be assigned");
+    }
+    // Prices of the columns settled before the free one, then flip the path.
+    for (int j : settled_) price_[j] -= final_distance - distance_[j];
+    for (int j = end_column;;) {
+      const int i = predecessor_[j];
+      const int previous = column_of_row_[i];
+      row_of_column_[j] = i;
+      column_of_row_[i] = j;
+      if (i == start) break;
+      j = previous;
+    }
+    for (int j : touched_) {
+      reached_[j] = 0;
+      done_[j] = 0;
+    }
+  }
+  return column_of_row_;
+}
+
+}  // namespace sorter::tracking

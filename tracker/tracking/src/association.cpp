@@ -84,61 +84,107 @@ const std::vector<int>& GlobalNearestNeighbour::associate(const std::vector<Inno
   }
 
   local_index_.assign(nodes, -1);
-  const double miss = parameters_.miss_cost, birth = parameters_.birth_cost;
   for (int c = 0; c < components; ++c) {
     const int first = edge_start_[c], last = edge_start_[c + 1];
     if (last - first == 1) {
       // The common case: one track, one measurement, nobody else in either gate.
       const Edge& e = edges_[edge_order_[first]];
-      if (e.distance <= miss + birth) {
+      if (e.distance <= parameters_.miss_cost + parameters_.birth_cost) {
         measurement_of_track_[e.track] = e.measurement;
         track_of_measurement_[e.measurement] = e.track;
       }
       largest_cluster_ = std::max(largest_cluster_, 2);
       continue;
     }
-    component_tracks_.clear();
-    component_measurements_.clear();
-    for (int k = first; k < last; ++k) {
-      const Edge& e = edges_[edge_order_[k]];
-      if (local_index_[e.track] < 0) {
-        local_index_[e.track] = static_cast<int>(component_tracks_.size());
-        component_tracks_.push_back(e.track);
-      }
-      const int node = track_count + e.measurement;
-      if (local_index_[node] < 0) {
-        local_index_[node] = static_cast<int>(component_measurements_.size());
-        component_measurements_.push_back(e.measurement);
-      }
-    }
-    const int a = static_cast<int>(component_tracks_.size());
-    const int b = static_cast<int>(component_measurements_.size());
-    largest_cluster_ = std::max(largest_cluster_, a + b);
-    // Rows: a tracks, then b birth rows; columns: b measurements, then a miss columns.
-    const int n = a + b;
-    augmented_.assign(static_cast<std::size_t>(n) * n, forbidden);
-    const auto at = [&](int r, int col) -> double& { return augmented_[static_cast<std::size_t>(r) * n + col]; };
-    for (int k = first; k < last; ++k) {
-      const Edge& e = edges_[edge_order_[k]];
-      at(local_index_[e.track], local_index_[track_count + e.measurement]) = e.distance;
-    }
-    for (int i = 0; i < a; ++i) at(i, b + i) = miss;
-    for (int j = 0; j < b; ++j) {
-      at(a + j, j) = birth;
-      for (int i = 0; i < a; ++i) at(a + j, b + i) = 0.0;
-    }
-    const Assignment& solution = solver_.solve(CostView{augmented_.data(), n, n});
-    for (int i = 0; i < a; ++i) {
-      const int col = solution.column_of_row[i];
-      if (col >= 0 && col < b) {
-        measurement_of_track_[component_tracks_[i]] = component_measurements_[col];
-        track_of_measurement_[component_measurements_[col]] = component_tracks_[i];
-      }
+    collect_cluster(first, last, track_count);
+    const int size = static_cast<int>(component_tracks_.size() + component_measurements_.size());
+    largest_cluster_ = std::max(largest_cluster_, size);
+    if (size <= parameters_.dense_cluster_limit) {
+      solve_dense(first, last, track_count);
+    } else {
+      solve_sparse(first, last, track_count);
     }
     for (int t : component_tracks_) local_index_[t] = -1;
     for (int m : component_measurements_) local_index_[track_count + m] = -1;
   }
   return measurement_of_track_;
+}
+
+void GlobalNearestNeighbour::collect_cluster(int first, int last, int track_count) {
+  component_tracks_.clear();
+  component_measurements_.clear();
+  for (int k = first; k < last; ++k) {
+    const Edge& e = edges_[edge_order_[k]];
+    if (local_index_[e.track] < 0) {
+      local_index_[e.track] = static_cast<int>(component_tracks_.size());
+      component_tracks_.push_back(e.track);
+    }
+    const int node = track_count + e.measurement;
+    if (local_index_[node] < 0) {
+      local_index_[node] = static_cast<int>(component_measurements_.size());
+      component_measurements_.push_back(e.measurement);
+    }
+  }
+}
+
+void GlobalNearestNeighbour::solve_dense(int first, int last, int track_count) {
+  const int a = static_cast<int>(component_tracks_.size());
+  const int b = static_cast<int>(component_measurements_.size());
+  // Rows: a tracks, then b birth rows; columns: b measurements, then a miss columns.
+  const int n = a + b;
+  augmented_.assign(static_cast<std::size_t>(n) * n, forbidden);
+  const auto at = [&](int r, int col) -> double& { return augmented_[static_cast<std::size_t>(r) * n + col]; };
+  for (int k = first; k < last; ++k) {
+    const Edge& e = edges_[edge_order_[k]];
+    at(local_index_[e.track], local_index_[track_count + e.measurement]) = e.distance;
+  }
+  for (int i = 0; i < a; ++i) at(i, b + i) = parameters_.miss_cost;
+  for (int j = 0; j < b; ++j) {
+    at(a + j, j) = parameters_.birth_cost;
+    for (int i = 0; i < a; ++i) at(a + j, b + i) = 0.0;
+  }
+  const Assignment& solution = solver_.solve(CostView{augmented_.data(), n, n});
+  for (int i = 0; i < a; ++i) {
+    const int col = solution.column_of_row[i];
+    if (col >= 0 && col < b) {
+      measurement_of_track_[component_tracks_[i]] = component_measurements_[col];
+      track_of_measurement_[component_measurements_[col]] = component_tracks_[i];
+    }
+  }
+}
+
+void GlobalNearestNeighbour::solve_sparse(int first, int last, int track_count) {
+  const int a = static_cast<int>(component_tracks_.size());
+  const int b = static_cast<int>(component_measurements_.size());
+  // Edges of the cluster grouped by local track (the bucket is in gating order, i.e. by track).
+  sparse_.rows = a;
+  sparse_.cols = b + a;
+  sparse_.row_start.assign(a + 1, 0);
+  for (int k = first; k < last; ++k) ++sparse_.row_start[local_index_[edges_[edge_order_[k]].track] + 1];
+  for (int i = 0; i < a; ++i) ++sparse_.row_start[i + 1];  // the miss column
+  std::partial_sum(sparse_.row_start.begin(), sparse_.row_start.end(), sparse_.row_start.begin());
+  sparse_.column.resize(sparse_.row_start.back());
+  sparse_.cost.resize(sparse_.row_start.back());
+  std::vector<int>& cursor = edge_start_cursor_;
+  cursor.assign(sparse_.row_start.begin(), sparse_.row_start.end() - 1);
+  for (int k = first; k < last; ++k) {
+    const Edge& e = edges_[edge_order_[k]];
+    const int row = local_index_[e.track];
+    sparse_.column[cursor[row]] = local_index_[track_count + e.measurement];
+    sparse_.cost[cursor[row]++] = e.distance - parameters_.birth_cost;
+  }
+  for (int i = 0; i < a; ++i) {
+    sparse_.column[cursor[i]] = b + i;
+    sparse_.cost[cursor[i]++] = parameters_.miss_cost;
+  }
+  const std::vector<int>& column_of_row = sparse_solver_.solve(sparse_);
+  for (int i = 0; i < a; ++i) {
+    const int col = column_of_row[i];
+    if (col < b) {
+      measurement_of_track_[component_tracks_[i]] = component_measurements_[col];
+      track_of_measurement_[component_measurements_[col]] = component_tracks_[i];
+    }
+  }
 }
 
 }  // namespace sorter::tracking

@@ -70,4 +70,32 @@ private:
   std::vector<int> row_column_, column_row_, free_rows_, column_list_, predecessor_, matches_;
 };
 
+/// A sparse problem in which every row must be assigned: row i may take the columns
+/// `column[k]` at `cost[k]` for k in [row_start[i], row_start[i+1]); costs are finite and may
+/// be negative. Solved with Jonker-Volgenant shortest augmenting paths, one row at a time,
+/// Dijkstra over a binary heap: each search stays near its row, so a crowded frame costs
+/// about the number of edges, not n^3. Used by the association for large clusters, where
+/// every track has its own "miss" column and a full row assignment always exists.
+struct SparseRows {
+  int rows = 0;
+  int cols = 0;
+  std::vector<int> row_start;  ///< rows + 1 offsets
+  std::vector<int> column;
+  std::vector<double> cost;
+};
+
+class SparseRowAssignmentSolver {
+public:
+  /// Returns the column of every row, minimising the total cost. Throws std::invalid_argument
+  /// on a malformed problem or a non-finite cost, and std::runtime_error if some row cannot
+  /// be assigned.
+  const std::vector<int>& solve(const SparseRows& problem);
+
+private:
+  std::vector<int> column_of_row_, row_of_column_, predecessor_, touched_, settled_;
+  std::vector<double> price_, distance_;
+  std::vector<char> reached_, done_;
+  std::vector<std::pair<double, int>> heap_;
+};
+
 }  // namespace sorter::tracking

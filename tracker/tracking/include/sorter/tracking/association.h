@@ -18,6 +18,9 @@ struct AssociationParameters {
   double miss_cost = 13.8155 / 2.0;
   /// Cost of starting a new track from a measurement.
   double birth_cost = 13.8155 / 2.0;
+  /// Clusters of up to this many tracks + measurements are solved with the dense
+  /// Jonker-Volgenant solver, larger ones with the sparse shortest-augmenting-path solver.
+  int dense_cluster_limit = 64;
 };
 
 /// Solves  min  sum_{assigned (t, m)} d2(t, m) + miss_cost * #unassigned tracks
@@ -25,7 +28,11 @@ struct AssociationParameters {
 /// over all assignments using only pairs inside the gate. The problem splits into the
 /// connected components of the gate graph; each is solved exactly with the Jonker-Volgenant
 /// solver on the usual augmented matrix (tracks + birth rows, measurements + miss columns),
-/// so the cost of a frame grows with the size of its crowded clusters, not with n^3.
+/// so the cost of a frame grows with the size of its crowded clusters, not with n^3. A
+/// cluster larger than dense_cluster_limit (gates that percolate through a crowded frame)
+/// goes to the sparse solver instead: rows are tracks, columns are the measurements (cost
+/// d2 - birth_cost, since each used measurement saves its birth) and one miss column per
+/// track (cost miss_cost); the same optimum, in time near-linear in the gated pairs.
 /// Candidates come from a sweep over measurements sorted by x against each track's gate
 /// ellipse's bounding box (half widths sqrt(gate S_xx), sqrt(gate S_yy)).
 class GlobalNearestNeighbour {
@@ -51,14 +58,19 @@ private:
     double distance;
   };
   int find_root(int node);
+  void solve_dense(int first, int last, int track_count);
+  void solve_sparse(int first, int last, int track_count);
+  void collect_cluster(int first, int last, int track_count);
 
   AssociationParameters parameters_;
   AssignmentSolver solver_;
+  SparseRowAssignmentSolver sparse_solver_;
+  SparseRows sparse_;
   std::vector<int> measurement_of_track_, track_of_measurement_;
   std::vector<int> by_x_;
   std::vector<double> sorted_x_;
   std::vector<Edge> edges_;
-  std::vector<int> parent_, component_of_root_, edge_start_, edge_order_;
+  std::vector<int> parent_, component_of_root_, edge_start_, edge_order_, edge_start_cursor_;
   std::vector<int> local_index_, component_tracks_, component_measurements_;
   std::vector<double> augmented_;
   int largest_cluster_ = 0;

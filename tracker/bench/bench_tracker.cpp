@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// sorter-bench-tracker: the tracker's benchmarks (docs/benchmarks.md, "Tracker").
+//   assignment [REPEATS]  dense random n x n costs, ours against scipy's linear_sum_assignment
+//                         on the same matrices in the same run; optimal costs compared
+//   frames [SECONDS]      time per frame against the number of particles in the window, 200 Hz
+//   memory [HOURS]        resident memory over a long replay-like run (parse, track, write)
+// Run on a quiet machine with `nice`; quote ratios, not absolute times.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/filesystem.hpp>
+
+#include "sorter/exchange/frame_file.h"
+#include "sorter/tracking/assignment.h"
+#include "sorter/tracking/daemon.h"
+#include "sorter/tracking/tracker.h"
+
+namespace fs = boost::filesystem;
+using namespace sorter::tracking;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double percentile(std::vector<double> v, double f) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::lround(f * static_cast<double>(v.size() - 1)))];
+}
+
+int run_assignment(int repeats) {
+  const std::vector<int> sizes = {100, 500, 1000, 2000};
+  const int matrices = 3;
+  const fs::path scratch = fs::temp_directory_path() / fs::unique_path("sorter-bench-lap-%%%%-%%%%");
+  fs::create_directories(scratch);
+  std::mt19937_64 rng(2018);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  AssignmentSolver solver;
+  std::printf("# dense uniform [0,1) costs, %d matrices per n, best of %d calls each\n", matrices, repeats);
+  std::printf("%6s %12s %12s %8s %s\n", "n", "ours_ms", "scipy_ms", "ratio", "same_cost");
+  for (const int n : sizes) {
+    std::vector<std::vector<double>> costs(matrices, std::vector<double>(static_cast<std::size_t>(n) * n));
+    std::string files;
+    for (int m = 0; m < matrices; ++m) {
+      for (double& c : costs[m]) c = uniform(rng);
+      const fs::path file = scratch / ("costs_" + std::to_string(n) + "_" + std::to_string(m) + ".f64");
+      std::ofstream out(file.string(), std::ios::binary);
+      out.write(reinterpret_cast<const char*>(costs[m].data()), static_cast<std::streamsize>(costs[m].size() * sizeof(double)));
+      files += " " + file.string();
+    }
+    const std::string command = std::string("/usr/bin/python3 ") + SORTER_SCIPY_HELPER + " " +
+                                std::to_string(repeats) + " " + std::to_string(n) + files;
+    FILE* scipy = ::popen(command.c_str(), "r");
+    if (!scipy) throw std::runtime_error("cannot run " + command);
+    std::vector<double> scipy_seconds(matrices), scipy_cost(matrices);
+    for (int m = 0; m < matrices; ++m) {
+      if (std::fscanf(scipy, "%lf %lf", &scipy_seconds[m], &scipy_cost[m]) != 2) {
+        ::pclose(scipy);
+        throw std::runtime_error("no answer from " + command);
+      }
+    }
+    if (::pclose(scipy) != 0) throw std::runtime_error(command + " failed");
+
+    for (int m = 0; m < matrices; ++m) {
+      double best = 1e300, cost = 0.0;
+      for (int r = 0; r < repeats; ++r) {
+        const auto start = Clock::now();
+        cost = solver.solve(CostView{costs[m].data(), n, n}).cost;
+        best = std::min(best, seconds_since(start));
+      }
+      const bool same = std::fabs(cost - scipy_cost[m]) <= 1e-9 * std::max(1.0, std::fabs(cost));
+      std::printf("%6d %12.3f %12.3f %8.2f %s (%.12g vs %.12g)\n", n, best * 1e3, scipy_seconds[m] * 1e3,
+                  scipy_seconds[m] / best, same ? "yes" : "NO", cost, scipy_cost[m]);
+      std::fflush(stdout);
+      if (!same) return 1;
+    }
+  }
+  fs::remove_all(scratch);
+  return 0;
+}
+
+// A steady stream that keeps about `in_window` particles in the camera window: particles
+// enter at x = -W at a constant rate, move at their own speed near the belt's with a small
+// lateral drift; centroids get 0.1 mm of noise; rows are shuffled, no ids.
+class SteadyStream {
+public:
+  SteadyStream(int in_window, unsigned seed) : rng_(seed), rate_(in_window * mean_speed / window) {}
+
+  sorter::exchange::Frame next(long index, double t) {
+    while (next_arrival_ <= t) {
+      particles_.push_back({next_arrival_, (2.0 * unit_(rng_) - 1.0) * 0.088, 1.1 * (1.0 - 0.1 * unit_(rng_)),
+                            0.02 * normal_(rng_), unit_(rng_) < 0.2 ? 1 : 0});
+      next_arrival_ += -std::log(1.0 - unit_(rng_)) / rate_;
+    }
+    sorter::exchange::Frame frame;
+    frame.index = index;
+    frame.time = t;
+    std::size_t kept = 0;
+    for (const Particle& p : particles_) {
+      const double x = -window + p.vx * (t - p.t_enter);
+      if (x > 0.0) continue;  // past the belt end: gone for good
+      particles_[kept++] = p;
+      frame.detections.push_back({x + 1e-4 * normal_(rng_), p.y + p.vy * (t - p.t_enter) + 1e-4 * normal_(rng_),
+                                  p.color, 0.0, 0.0});
+    }
+    particles_.resize(kept);
+    std::shuffle(frame.detections.begin(), frame.detections.end(), rng_);
+    return frame;
+  }
+
+private:
+  struct Particle {
+    double t_enter, y, vx, vy;
+    int color;
+  };
+  static constexpr double window = 0.1, mean_speed = 1.045;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  double rate_;
+  double next_arrival_ = 0.0;
+  std::vector<Particle> particles_;
+};
+
+int run_frames(double seconds) {
+  const double frame_rate = 200.0;
+  std::printf("# per-frame time of Tracker::process, 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
+  std::printf("%8s %10s %10s %10s %10s %10s %12s %14s\n", "in_window", "median_ms", "p90_ms", "p99_ms", "max_ms",
+              "parse_ms", "predictions", "largest_cluster");
+  for (const int n : {50, 200, 1000, 5000}) {
+    SteadyStream stream(n, 42);
+    Tracker tracker{TrackerParameters{}};
+    std::vector<double> times, parse_times;
+    long predictions = 0;
+    int largest_cluster = 0;
+    double mean_count = 0.0;
+    const long warm_up = static_cast<long>(0.3 * frame_rate);
+    const long frames = warm_up + static_cast<long>(seconds * frame_rate);
+    for (long k = 0; k < frames; ++k) {
+      const sorter::exchange::Frame frame = stream.next(k, static_cast<double>(k) / frame_rate);
+      const std::string text = sorter::exchange::format_frame(frame);
+      const auto parse_start = Clock::now();
+      const sorter::exchange::Frame parsed = sorter::exchange::parse_frame(text, "bench");
+      const double parse_time = seconds_since(parse_start);
+      const auto start = Clock::now();
+      const FrameResult& result = tracker.process(parsed);
+      const double elapsed = seconds_since(start);
+      if (k < warm_up) continue;
+      times.push_back(elapsed);
+      parse_times.push_back(parse_time);
+      predictions += static_cast<long>(result.predictions.size());
+      largest_cluster = std::max(largest_cluster, tracker.association().largest_cluster());
+      mean_count += static_cast<double>(frame.detections.size());
+    }
+    mean_count /= static_cast<double>(times.size());
+    std::printf("%8.0f %10.3f %10.3f %10.3f %10.3f %10.3f %12ld %14d\n", mean_count, percentile(times, 0.5) * 1e3,
+                percentile(times, 0.9) * 1e3, percentile(times, 0.99) * 1e3, percentile(times, 1.0) * 1e3,
+                percentile(parse_times, 0.5) * 1e3, predictions, largest_cluster);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+int run_memory(double hours) {
+  const double frame_rate = 200.0;
+  const int in_window = 200;
+  const fs::path scratch = fs::temp_directory_path() / fs::unique_path("sorter-bench-mem-%%%%-%%%%");
+  fs::create_directories(scratch);
+  SteadyStream stream(in_window, 7);
+  Tracker tracker{TrackerParameters{}};
+  ResultWriter writer((scratch / "predictions.csv").string(), (scratch / "commands.csv").string());
+  const long frames = static_cast<long>(hours * 3600.0 * frame_rate);
+  const long report_every = static_cast<long>(600.0 * frame_rate);  // every 10 simulated minutes
+  std::printf("# replay-like loop (format, parse, track, write CSVs), %d particles in the window, 200 Hz\n", in_window);
+  std::printf("%10s %10s %12s %10s %12s\n", "sim_min", "frames", "predictions", "rss_kib", "wall_s");
+  const auto start = Clock::now();
+  long predictions = 0;
+  for (long k = 0; k <= frames; ++k) {
+    const sorter::exchange::Frame frame = stream.next(k, static_cast<double>(k) / frame_rate);
+    const FrameResult& result =
+        tracker.process(sorter::exchange::parse_frame(sorter::exchange::format_frame(frame), "bench"));
+    writer.write(result);
+    predictions += static_cast<long>(result.predictions.size());
+    if (k % report_every == 0) {
+      std::printf("%10.0f %10ld %12ld %10ld %12.1f\n", static_cast<double>(k) / frame_rate / 60.0, k, predictions,
+                  resident_kib(), seconds_since(start));
+      std::fflush(stdout);
+    }
+  }
+  fs::remove_all(scratch);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "";
+  const auto number = [&](double fallback) { return argc > 2 ? std::stod(argv[2]) : fallback; };
+  try {
+    if (what == "assignment") return run_assignment(static_cast<int>(number(3)));
+    if (what == "frames") return run_frames(number(5.0));
+    if (what == "memory") return run_memory(number(1.0));
+  } catch (const std::exception& error) {
+    std::cerr << "sorter-bench-tracker: " << error.what() << '\n';
+    return 1;
+  }
+  std::cerr << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS]\n";
+  return 2;
+}
