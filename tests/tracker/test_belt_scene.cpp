@@ -89,3 +89,21 @@ TEST_CASE("tracking predicts the nozzle-bar time far better than line scan", "[s
   CHECK(tracking.whisker_high < 1.4);
   CHECK(box_statistics(d.tracking_y_mm).iqr * 4.0 < box_statistics(d.line_scan_y_mm).iqr);
 }
+
+TEST_CASE("tracking keeps its advantage on a crowded belt with missed detections", "[scene]") {
+  BeltSceneParameters p;
+  p.seed = 23;
+  p.duration = 1.0;
+  p.arrival_rate = 2500.0;  // about 240 particles in the window at once
+  p.detection_probability = 0.95;
+  p.noise_sigma = 2e-4;
+  const Deviations d = run_scene(p, TrackerParameters{});
+  print("crowded tracking time [ms]", d.tracking_time_ms);
+  print("crowded line scan time [ms]", d.line_scan_time_ms);
+  std::cout << d.predictions << " predictions for " << d.crossed_particles << " particles, " << d.duplicates
+            << " duplicates, " << d.wrong_color << " wrong colour\n";
+  REQUIRE(d.crossed_particles > 2000);
+  CHECK(static_cast<double>(d.matched_particles) >= 0.9 * static_cast<double>(d.crossed_particles));
+  CHECK(static_cast<double>(d.wrong_color) <= 0.02 * static_cast<double>(d.crossed_particles));
+  CHECK(box_statistics(d.tracking_time_ms).iqr * 4.0 < box_statistics(d.line_scan_time_ms).iqr);
+}

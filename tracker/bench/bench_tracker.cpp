@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <random>
@@ -31,6 +32,14 @@ namespace {
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// CPU time of this thread: unlike wall time, it does not count the ticks that a shared,
+// loaded machine gives to other processes.
+double thread_cpu_seconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 double percentile(std::vector<double> v, double f) {
@@ -134,13 +143,13 @@ private:
 
 int run_frames(double seconds) {
   const double frame_rate = 200.0;
-  std::printf("# per-frame time of Tracker::process, 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
-  std::printf("%8s %10s %10s %10s %10s %10s %12s %14s\n", "in_window", "median_ms", "p90_ms", "p99_ms", "max_ms",
-              "parse_ms", "predictions", "largest_cluster");
+  std::printf("# per-frame time of Tracker::process [ms], 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
+  std::printf("%9s | %9s %9s %9s %9s | %9s %9s %9s | %9s %11s %8s\n", "in_window", "wall_med", "wall_p90",
+              "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions", "cluster");
   for (const int n : {50, 200, 1000, 5000}) {
     SteadyStream stream(n, 42);
     Tracker tracker{TrackerParameters{}};
-    std::vector<double> times, parse_times;
+    std::vector<double> times, cpu_times, parse_times;
     long predictions = 0;
     int largest_cluster = 0;
     double mean_count = 0.0;
@@ -152,20 +161,24 @@ int run_frames(double seconds) {
       const auto parse_start = Clock::now();
       const sorter::exchange::Frame parsed = sorter::exchange::parse_frame(text, "bench");
       const double parse_time = seconds_since(parse_start);
+      const double cpu_start = thread_cpu_seconds();
       const auto start = Clock::now();
       const FrameResult& result = tracker.process(parsed);
       const double elapsed = seconds_since(start);
+      const double cpu_elapsed = thread_cpu_seconds() - cpu_start;
       if (k < warm_up) continue;
       times.push_back(elapsed);
+      cpu_times.push_back(cpu_elapsed);
       parse_times.push_back(parse_time);
       predictions += static_cast<long>(result.predictions.size());
       largest_cluster = std::max(largest_cluster, tracker.association().largest_cluster());
       mean_count += static_cast<double>(frame.detections.size());
     }
     mean_count /= static_cast<double>(times.size());
-    std::printf("%8.0f %10.3f %10.3f %10.3f %10.3f %10.3f %12ld %14d\n", mean_count, percentile(times, 0.5) * 1e3,
-                percentile(times, 0.9) * 1e3, percentile(times, 0.99) * 1e3, percentile(times, 1.0) * 1e3,
-                percentile(parse_times, 0.5) * 1e3, predictions, largest_cluster);
+    std::printf("%9.0f | %9.3f %9.3f %9.3f %9.3f | %9.3f %9.3f %9.3f | %9.3f %11ld %8d\n", mean_count,
+                percentile(times, 0.5) * 1e3, percentile(times, 0.9) * 1e3, percentile(times, 0.99) * 1e3,
+                percentile(times, 1.0) * 1e3, percentile(cpu_times, 0.5) * 1e3, percentile(cpu_times, 0.99) * 1e3,
+                percentile(cpu_times, 1.0) * 1e3, percentile(parse_times, 0.5) * 1e3, predictions, largest_cluster);
     std::fflush(stdout);
   }
   return 0;
