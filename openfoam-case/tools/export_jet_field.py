@@ -337,19 +337,37 @@ def trim_mask(speed, fraction):
 # Fluxes (for the provenance and the validation)
 # ---------------------------------------------------------------------------------------
 
-def plane_fluxes_cfd(mesh, velocity, s):
+def plane_fluxes_cfd(mesh, velocity, s, box_lo=None, box_hi=None):
     """Volume flux int u_s dA and kinematic momentum flux int u_s^2 dA through the plane
-    z = s, from the cells it cuts (a plane on a cell face takes the cells above it)."""
+    z = s from the cells it cuts (a plane on a cell face takes the cells above it); with
+    box_lo/box_hi only over the part of the plane inside the box's a-b extent."""
     cut = (mesh.lo[:, 2] <= s) & (mesh.hi[:, 2] > s)
-    area = np.prod((mesh.hi - mesh.lo)[cut, :2], axis=1)
+    lo, hi = mesh.lo[cut, :2], mesh.hi[cut, :2]
+    if box_lo is not None:
+        lo, hi = np.maximum(lo, box_lo[:2]), np.minimum(hi, box_hi[:2])
+    area = np.prod(np.clip(hi - lo, 0.0, None), axis=1)
     us = velocity[cut, 2]
     return float(np.sum(area * us)), float(np.sum(area * us * us))
 
 
 def plane_fluxes_cubes(averages, mask, origin, spacing, s):
+    """The same fluxes of the cube field (cubes outside mask count as air at rest)."""
     k = int(math.floor((s - origin[2]) / spacing))
     us = np.where(mask[:, :, k], averages[:, :, k, 2], 0.0)
     return float(np.sum(us) * spacing ** 2), float(np.sum(us * us) * spacing ** 2)
+
+
+def flux_report(mesh, velocity, averages, mask, origin, spacing, size, s):
+    """Header line comparing the fluxes through plane s: CFD over the whole domain, CFD
+    over the box, cubes before and after trimming."""
+    box_hi = origin + spacing * np.asarray(size)
+    q_all, m_all = plane_fluxes_cfd(mesh, velocity, s)
+    q_box, m_box = plane_fluxes_cfd(mesh, velocity, s, origin, box_hi)
+    q_avg, m_avg = plane_fluxes_cubes(averages, np.ones(mask.shape, bool), origin, spacing, s)
+    q_cut, m_cut = plane_fluxes_cubes(averages, mask, origin, spacing, s)
+    return ("plane s = %g m: volume flux [m3/s] CFD domain %.4g, CFD box %.4g, cubes %.4g, trimmed %.4g; "
+            "momentum flux [m4/s2] %.4g, %.4g, %.4g, %.4g; trimmed/CFD box: volume %.3f, momentum %.3f"
+            % (s, q_all, q_box, q_avg, q_cut, m_all, m_box, m_avg, m_cut, q_cut / q_box, m_cut / m_box))
 
 
 # ---------------------------------------------------------------------------------------
@@ -362,7 +380,7 @@ def mesh_description(case):
     if os.path.isfile(path):
         match = re.search(r'mesh "(\w+)", (\d+) cells', _read_text(path))
         if match:
-            return 'valve_mesh.py "%s"' % match.group(1)
+            return 'tools/valve_mesh.py "%s"' % match.group(1)
     return "unknown generator"
 
 
@@ -417,7 +435,7 @@ def export(args):
 
     box_integral = np.tensordot(coverage, averages, axes=([0, 1, 2], [0, 1, 2])) * spacing ** 3
     kept_integral = (averages[mask] * coverage[mask][:, None]).sum(axis=0) * spacing ** 3
-    header = ["sorter jet field written by openfoam-case/export_jet_field.py",
+    header = ["sorter jet field written by openfoam-case/tools/export_jet_field.py",
               "case: %s" % case, "time (iteration): %s" % time_name,
               "mesh: %s, %d cells" % (mesh_description(case), mesh.n_cells)]
     p0 = inlet_total_pressure(case, time_name)
@@ -436,11 +454,7 @@ def export(args):
                   % (int(mask.sum()), mask.size, kept_integral[2] / box_integral[2]))
     for s in args.flux_planes:
         if origin[2] <= s < origin[2] + spacing * size[2]:
-            q_cfd, m_cfd = plane_fluxes_cfd(mesh, velocity, s)
-            q_cub, m_cub = plane_fluxes_cubes(averages, mask, origin, spacing, s)
-            header.append("plane s = %g m: volume flux %.4g (cubes) / %.4g (CFD) m3/s, momentum flux "
-                          "%.4g / %.4g m4/s2 (ratios %.3f, %.3f)" % (s, q_cub, q_cfd, m_cub, m_cfd,
-                                                                 q_cub / q_cfd, m_cub / m_cfd))
+            header.append(flux_report(mesh, velocity, averages, mask, origin, spacing, size, s))
     header.append("date: %s" % datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"))
     count = write_field(args.output, header, origin, spacing, size, averages, mask)
     print("export_jet_field.py: wrote %s (%d cubes of %d)" % (args.output, count, mask.size))

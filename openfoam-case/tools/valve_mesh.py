@@ -32,8 +32,9 @@ AIR = dict(x=15.0, y=25.0, z=160.0)
 # Resolutions: cells across an outlet, and the far-field cell sizes [mm].
 MESHES = {
     "quick": dict(n_outlet=4, far_x=3.0, far_y=4.5, near_z=1.4, far_z=9.0),
-    "medium": dict(n_outlet=6, far_x=2.0, far_y=3.0, near_z=0.9, far_z=6.0),
-    "fine": dict(n_outlet=8, far_x=1.5, far_y=2.2, near_z=0.7, far_z=4.5),
+    "medium": dict(n_outlet=5, far_x=2.4, far_y=3.6, near_z=1.1, far_z=7.2),
+    "fine": dict(n_outlet=6, far_x=2.0, far_y=3.0, near_z=0.9, far_z=6.0),
+    "xfine": dict(n_outlet=8, far_x=1.5, far_y=2.2, near_z=0.7, far_z=4.5),
 }
 
 
@@ -148,7 +149,7 @@ def block_mesh_dict(mesh_name):
         patch_text.append("    %s\n    {\n        type %s;\n        faces\n        (\n%s\n        );\n    }"
                           % (name, kinds[name], "\n".join("            " + f for f in faces)))
     header = r"""/*--------------------------------*- C++ -*----------------------------------*\
-  Written by openfoam-case/valve_mesh.py (mesh "%s", %d cells); do not edit.
+  Written by openfoam-case/tools/valve_mesh.py (mesh "%s", %d cells); do not edit.
 \*---------------------------------------------------------------------------*/
 FoamFile
 {
