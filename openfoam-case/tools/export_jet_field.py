@@ -386,7 +386,10 @@ def mesh_description(case):
 
 def inlet_total_pressure(case, time_name):
     """Final inlet total pressure (kinematic) from the p0 table of the solved p."""
-    text = _read_text(os.path.join(case, "0", "p"))
+    path = os.path.join(case, "0", "p")
+    if not os.path.isfile(path):
+        return None
+    text = _read_text(path)
     match = re.search(r"inlet\s*\{[^}]*?p0\s+table\s*\((.*?)\)\s*;", text, flags=re.S)
     if not match:
         return None
