@@ -12,7 +12,7 @@ Valve (all bores square, so that the mesh is a clean multi-block hex grid):
   4 outlets       1.8 x 1.8 mm, z in [-4, 0]       (3.24 mm2 each, equivalent round d 2.03 mm)
                 centres at x = +-1.40625, +-4.21875 mm (pitch 11.25/4 mm: the valve's
                 11.25 mm of belt width), y = 0
-  air          30 x 50 x 160 mm, z in [0, 160]     (the export box is 20 x 50 x 150 mm)
+  air          60 x 60 x 160 mm, z in [0, 160]     (the export box is 20 x 50 x 150 mm)
 
 Every block is an axis-aligned box on one tensor-product set of break points, so each
 cell is an axis-aligned box too; the export relies on that for exact overlap volumes.
@@ -27,14 +27,14 @@ INLET_HALF_X = 1.5 * PITCH - OUTLET / 2   # inlet bore spans the gap between the
 MANIFOLD_HALF_X = 1.5 * PITCH + OUTLET / 2
 HALF_Y_BORE = 3.0            # inlet bore and manifold half height [mm]
 Z_INLET, Z_MANIFOLD, Z_OUTLET = -14.0, -8.0, -4.0
-AIR = dict(x=15.0, y=25.0, z=160.0)
+AIR = dict(x=30.0, y=30.0, z=160.0)
 
 # Resolutions: cells across an outlet, and the far-field cell sizes [mm].
 MESHES = {
-    "quick": dict(n_outlet=4, far_x=3.0, far_y=4.5, near_z=1.4, far_z=9.0),
-    "medium": dict(n_outlet=5, far_x=2.4, far_y=3.6, near_z=1.1, far_z=7.2),
-    "fine": dict(n_outlet=6, far_x=2.0, far_y=3.0, near_z=0.9, far_z=6.0),
-    "xfine": dict(n_outlet=8, far_x=1.5, far_y=2.2, near_z=0.7, far_z=4.5),
+    "quick": dict(n_outlet=4, far_x=6.0, far_y=9.0, near_z=1.4, far_z=9.0),
+    "medium": dict(n_outlet=5, far_x=4.8, far_y=7.2, near_z=1.1, far_z=7.2),
+    "fine": dict(n_outlet=6, far_x=4.0, far_y=6.0, near_z=0.9, far_z=6.0),
+    "xfine": dict(n_outlet=8, far_x=3.0, far_y=4.4, near_z=0.7, far_z=4.5),
 }
 
 
