@@ -259,6 +259,20 @@ def main(argv=None):
         fig.tight_layout()
         fig.savefig(os.path.join(args.figures, "openfoam-error-vs-runtime.png"), dpi=110)
 
+    # The valve and its mesh: cells cut by the planes b = 0 and s = -2 mm (in the outlets).
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    mesh = sols[0].mesh
+    for axis_pair, cut_axis, value, a in (((0, 2), 1, 1e-7, ax[0]), ((0, 1), 2, -0.002, ax[1])):
+        cut = (mesh.lo[:, cut_axis] <= value) & (mesh.hi[:, cut_axis] > value)
+        for lo, hi in zip(mesh.lo[cut][:, axis_pair] * 1e3, mesh.hi[cut][:, axis_pair] * 1e3):
+            a.add_patch(plt.Rectangle(lo, *(hi - lo), fill=False, lw=0.3))
+    ax[0].set(xlim=(-9, 9), ylim=(-15, 12), aspect="equal", xlabel="a [mm]", ylabel="s [mm]",
+              title="%s mesh, plane b = 0: inlet bore, manifold, 4 outlets" % sols[0].label)
+    ax[1].set(xlim=(-9, 9), ylim=(-5, 5), aspect="equal", xlabel="a [mm]", ylabel="b [mm]",
+              title="plane s = -2 mm: the four 1.8 mm outlets")
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.figures, "openfoam-geometry.png"), dpi=110)
+
     # Residual histories.
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for sol in sols:
