@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Table 1 of Pieper et al. (2018) and the batch definitions of section 3.5."""
+
+# Keys are the names used on the command line (-var material NAME).
+TABLE1 = {
+    "peppercorns": dict(mass_g=0.0272, density=551.47,
+                        e_pp=0.627, e_pw_sorter=0.721, e_pw_belt=0.701,
+                        mu_pp=0.4, mu_pw_sorter=0.326, mu_pw_belt=0.336,
+                        mu_roll=0.00008, batch_g=50.0),
+    "maize": dict(mass_g=0.2624, density=1212.12,
+                  e_pp=0.705, e_pw_sorter=0.349, e_pw_belt=0.349,
+                  mu_pp=0.2, mu_pw_sorter=0.352, mu_pw_belt=0.377,
+                  mu_roll=0.00004, batch_g=200.0),
+    "coffee": dict(mass_g=0.0915, density=1041.67,
+                   e_pp=0.63, e_pw_sorter=0.492, e_pw_belt=0.492,
+                   mu_pp=0.3, mu_pw_sorter=0.337, mu_pw_belt=0.357,
+                   mu_roll=0.00004, batch_g=200.0),
+}
+
+# Atom types: the colour classes of the particles and the two wall materials.
+TYPE_BLUE, TYPE_RED, TYPE_STEEL, TYPE_BELT = 1, 2, 3, 4
+N_TYPES = 4
+
+# Volume-based (= mass-based, one density per material) size distribution: five sizes,
+# given as the ratio of each class's volume-equivalent diameter to the material's
+# reference diameter, and the mass fraction of each class.
+SIZE_RATIOS = (0.85, 0.925, 1.0, 1.075, 1.15)
+SIZE_MASS_FRACTIONS = (0.10, 0.20, 0.40, 0.20, 0.10)
+
+# Colour split, by mass; blue and red use the same templates, so it is also the
+# expected split by number.
+BLUE_FRACTION = 0.8
