@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The named cases: the paper's base case, each Table 2 variation, the demo and the
+validation runs. Each maps to -var settings of cases/sorter/in.sorter plus geometry options.
+
+Base case (Table 2's highlighted values; the extracted text has lost the highlighting, but
+the table lists each column's base value in its middle row, the only reading that fits the
+text: peppercorns are the base material (section 3.2) and 200 Hz is the frame rate of the
+real table-sort setup (section 4.6); the rows are otherwise unsorted: 0.45, 0.30, 0.6 m).
+"""
+BASE = dict(material="peppercorns", belt_length=0.30, valve_duration=0.005,
+            window_length=0.10, frame_rate=200, amplitude=0.278e-3)
+
+# Table 2, one parameter at a time.
+VARIATIONS = {
+    "base": {},
+    "belt-0.45": dict(belt_length=0.45),
+    "belt-0.60": dict(belt_length=0.60),
+    "valve-2.5ms": dict(valve_duration=0.0025),
+    "valve-10ms": dict(valve_duration=0.01),
+    "maize": dict(material="maize"),
+    "coffee": dict(material="coffee"),
+    "window-0.05": dict(window_length=0.05),
+    "window-0.15": dict(window_length=0.15),
+    "rate-100": dict(frame_rate=100),
+    "rate-300": dict(frame_rate=300),
+}
+
+# The demo: same physics and machine, a short feeder, a small container and 2 g of
+# peppercorns (about 74 particles) so that four runs fit in a few minutes.
+DEMO = dict(batch_mass=0.002, t_end=2.5, settle_time=0.15)
+DEMO_GEOMETRY = dict(feeder_length=0.14, container_length=0.05, container_width=0.10)
+
+# Validation (paper section 4.1): mass leaving the belt for three feeder amplitudes with
+# 100 g of peppercorns, no nozzle bar and no separation container.
+MASSFLOW_AMPLITUDES = {"a1": 0.402e-3, "a2": 0.278e-3, "a3": 0.236e-3}
+
+
+def case_settings(name):
+    """(in.sorter variables, geometry options, separation wanted) of a named case."""
+    if name in VARIATIONS:
+        v = dict(BASE, **VARIATIONS[name])
+        return v, {}, True
+    if name == "demo":
+        return dict(BASE, **DEMO), dict(DEMO_GEOMETRY), True
+    if name.startswith("preliminary-"):
+        # preliminary-<belt length>-<material>: no separation, flight paths recorded.
+        _, length, material = name.split("-", 2)
+        v = dict(BASE, belt_length=float(length), material=material, record_flight=1)
+        return v, {}, False
+    if name.startswith("massflow-"):
+        amp = name.split("-", 1)[1]
+        if amp not in MASSFLOW_AMPLITUDES:
+            raise KeyError(name)
+        v = dict(BASE, amplitude=MASSFLOW_AMPLITUDES[amp], batch_mass=0.1)
+        return v, {}, False
+    raise KeyError(name)
+
+
+def case_names():
+    return (list(VARIATIONS) + ["demo"] + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
+            + ["preliminary-<L>-<material>"])
