@@ -6,16 +6,21 @@ TABLE1 = {
     "peppercorns": dict(mass_g=0.0272, density=551.47,
                         e_pp=0.627, e_pw_sorter=0.721, e_pw_belt=0.701,
                         mu_pp=0.4, mu_pw_sorter=0.326, mu_pw_belt=0.336,
-                        mu_roll=0.00008, batch_g=50.0),
+                        mu_roll=0.00008, batch_g=50.0, dt=1e-5),
     "maize": dict(mass_g=0.2624, density=1212.12,
                   e_pp=0.705, e_pw_sorter=0.349, e_pw_belt=0.349,
                   mu_pp=0.2, mu_pw_sorter=0.352, mu_pw_belt=0.377,
-                  mu_roll=0.00004, batch_g=200.0),
+                  mu_roll=0.00004, batch_g=200.0, dt=5e-6),
     "coffee": dict(mass_g=0.0915, density=1041.67,
                    e_pp=0.63, e_pw_sorter=0.492, e_pw_belt=0.492,
                    mu_pp=0.3, mu_pw_sorter=0.337, mu_pw_belt=0.357,
-                   mu_roll=0.00004, batch_g=200.0),
+                   mu_roll=0.00004, batch_g=200.0, dt=2.5e-6),
 }
+# Time steps: the paper's 1e-5 s resolves each contact in about 7 steps (t_c = pi delta / v_c
+# for the 0.5 % overlap at v_c). The explicit integration then loses restitution on strongly
+# damped contacts (drop test, docs/cases.md: maize-steel 0.349 -> 0.267, coffee-steel
+# 0.492 -> 0.429 at 1e-5 s). Each material uses the largest of 1e-5, 5e-6, 2.5e-6 s at
+# which every pair of Table 1 comes out within 5 %.
 
 # Atom types: the colour classes of the particles and the two wall materials.
 TYPE_BLUE, TYPE_RED, TYPE_STEEL, TYPE_BELT = 1, 2, 3, 4

@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the sorter scenes (cases/, scripts/ of the cases). Fast by default; the
+# validation runs are documented results (docs/cases.md), not tests.
+
+sorter_add_catch_test(test_cases_templates SOURCES test_templates.cpp)
+target_compile_definitions(test_cases_templates PRIVATE SORTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The scenes run through the project's launcher once it exists, else Debian's liggghts.
+if(TARGET sorter-liggghts)
+  set(cases_launcher $<TARGET_FILE:sorter-liggghts>)
+else()
+  find_program(cases_launcher liggghts)
+endif()
+find_program(cases_python3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+if(cases_launcher AND cases_python3)
+  set(cases_env "SORTER_LIGGGHTS=${cases_launcher}")
+  add_test(NAME cases_tiny_scene
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-tiny-scene ${CMAKE_CURRENT_BINARY_DIR}/tiny-scene)
+  add_test(NAME cases_drop_restitution
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-drop-test ${CMAKE_CURRENT_BINARY_DIR}/drop)
+  add_test(NAME cases_bad_input
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-bad-input ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
+  set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input
+                       PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}")
+  set_tests_properties(cases_tiny_scene PROPERTIES TIMEOUT 300)
+  set_tests_properties(cases_drop_restitution cases_bad_input PROPERTIES TIMEOUT 120)
+else()
+  message(STATUS "cases: no liggghts or /usr/bin/python3 found, scene tests skipped")
+endif()
