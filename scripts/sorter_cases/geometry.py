@@ -190,3 +190,14 @@ def write_stl(path, name, tris):
 
 def layout_dict(layout):
     return asdict(layout)
+
+
+def open_cylinder(radius, height, z0=0.0, segments=48):
+    """Triangles of the mantle of a vertical cylinder around the z axis (no caps)."""
+    tris = []
+    for k in range(segments):
+        a0, a1 = 2 * math.pi * k / segments, 2 * math.pi * (k + 1) / segments
+        p0 = (radius * math.cos(a0), radius * math.sin(a0))
+        p1 = (radius * math.cos(a1), radius * math.sin(a1))
+        tris += _quad((p0[0], p0[1], z0), (p1[0], p1[1], z0), (p1[0], p1[1], z0 + height), (p0[0], p0[1], z0 + height))
+    return tris
