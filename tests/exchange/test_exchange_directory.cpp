@@ -65,6 +65,7 @@ TEST_CASE("waiting gives up after the timeout naming the file and a hint", "[exc
     CHECK(e.awaited() == (d.path / "nozzles_00000003.txt").string());
     CHECK_THAT(e.what(), Contains("nozzles_00000003.txt"));
     CHECK_THAT(e.what(), Contains("sorter-tracker serve"));
+    CHECK_THAT(e.what(), Contains("after 0.1 s"));
   }
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   CHECK(waited >= 0.1);
@@ -130,4 +131,24 @@ TEST_CASE("an exchange directory that cannot be created is a clear error", "[exc
   const ExchangeDirectory x(d.path / "plain-file" / "exchange");
   CHECK_THROWS_WITH(x.prepare_for_new_run(), Contains("cannot create exchange directory"));
   CHECK_THROWS_WITH(x.publish("frame_00000000.txt", "x"), Contains("cannot create"));
+}
+
+TEST_CASE("a recorded run lists its frames in order and reads them checked", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path);
+  for (long k : {2L, 0L, 10L, 1L}) {
+    Frame f;
+    f.index = k;
+    f.time = 0.005 * static_cast<double>(k);
+    x.write_frame(f);
+  }
+  x.write_nozzle_commands(NozzleCommands{0, {}});
+  touch(d.path / "frame_notes.txt");
+  CHECK(x.published_frames() == std::vector<long>{0, 1, 2, 10});
+  CHECK(x.read_frame(10).time == 0.05);
+
+  touch(d.path / "frame_00000011.txt.lock");
+  touch(d.path / "frame_00000011.txt");
+  CHECK_THROWS_WITH(x.published_frames(), Contains("frame_00000011.txt.lock exists"));
+  CHECK_THROWS_WITH(ExchangeDirectory(d.path / "none").published_frames(), Contains("is not a directory"));
 }

@@ -74,7 +74,7 @@ void require_frame_number(long expected, long found, const fs::path& p) {
 }  // namespace
 
 ExchangeTimeout::ExchangeTimeout(const fs::path& awaited, double seconds, const std::string& hint)
-    : ExchangeError("timed out after " + std::to_string(seconds) + " s waiting for " + awaited.string() +
+    : ExchangeError("timed out after " + format_fixed(seconds, 1) + " s waiting for " + awaited.string() +
                     (hint.empty() ? std::string() : " (" + hint + ")")),
       awaited_(awaited.string()) {}
 
@@ -173,9 +173,33 @@ std::optional<Frame> ExchangeDirectory::wait_frame_or_end(long frame) const {
       options_);
   if (!ready) throw ExchangeTimeout(file(name), options_.timeout.count(), "is the DEM still running?");
   if (ended) return std::nullopt;
+  return read_frame(frame);
+}
+
+Frame ExchangeDirectory::read_frame(long frame) const {
+  const std::string name = frame_file_name(frame);
   Frame result = parse_frame(read_file(name), file(name).string());
   require_frame_number(frame, result.index, file(name));
   return result;
+}
+
+std::vector<long> ExchangeDirectory::published_frames() const {
+  if (!fs::is_directory(directory_)) throw ExchangeError(directory_.string() + " is not a directory");
+  constexpr std::string_view prefix = "frame_", suffix = ".txt";
+  std::vector<long> frames;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+      continue;
+    }
+    const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
+    if (!is_published(name)) throw ExchangeError(file(name + ".lock").string() + " exists: the frame is still being written");
+    frames.push_back(std::stol(digits));
+  }
+  std::sort(frames.begin(), frames.end());
+  return frames;
 }
 
 void ExchangeDirectory::write_nozzle_commands(const NozzleCommands& commands) const {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <boost/filesystem/path.hpp>
 
@@ -69,6 +70,13 @@ public:
   /// The next frame, or nothing once the DEM has published the end marker.
   std::optional<Frame> wait_frame_or_end(long frame) const;
   void write_nozzle_commands(const NozzleCommands& commands) const;
+
+  // --- recorded runs (offline replay) ----------------------------------------------------
+  /// The numbers of all frame_<digits>.txt files, ascending. A frame whose lock still exists
+  /// is an error: the recording is not finished.
+  std::vector<long> published_frames() const;
+  /// Reads and checks a published frame (its header number must match its name).
+  Frame read_frame(long frame) const;
 
 private:
   boost::filesystem::path file(const std::string& name) const { return directory_ / name; }
