@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fix_sorter_predict.h"
 
+#include "crossings_file.h"
 #include "fix_args.h"
 #include "gather_rows.h"
 #include "valve_actuator.h"
 
+#include "comm.h"
 #include "error.h"
 #include "modify.h"
 #include "update.h"
@@ -33,11 +35,18 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   FixArgs args(lmp, kStyle, narg, arg);
   int iarg = 3;
   args.require(iarg, "the model", "linescan V or idealcv");
+  std::string speed_file;
   if (args.is(iarg, "linescan")) {
     model_ = Model::LineScan;
-    linescan_speed_ = args.number(iarg + 1, "linescan (the belt-end speed v_pr of a preliminary run)");
-    if (!(linescan_speed_ > 0.0)) args.fail("linescan expects a belt-end speed v_pr > 0");
-    iarg += 2;
+    if (args.is(iarg + 1, "from")) {
+      args.require(iarg + 2, "linescan from", "the sorter/crossings file of a preliminary run");
+      speed_file = arg[iarg + 2];
+      iarg += 3;
+    } else {
+      linescan_speed_ = args.number(iarg + 1, "linescan (the belt-end speed v_pr, or 'from FILE')");
+      if (!(linescan_speed_ > 0.0)) args.fail("linescan expects a belt-end speed v_pr > 0");
+      iarg += 2;
+    }
   } else if (args.is(iarg, "idealcv")) {
     model_ = Model::IdealCV;
     iarg += 1;
@@ -90,6 +99,8 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   if (nozzles_given && !actuator_id_.empty())
     args.fail("nozzles and actuator exclude each other: with an actuator, its valves decide the nozzle");
 
+  if (!speed_file.empty()) linescan_speed_ = read_linescan_speed(speed_file);
+
   vector_flag = 1;
   size_vector = 2;
   global_freq = 1;
@@ -99,6 +110,28 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
 }
 
 FixSorterPredict::~FixSorterPredict() { flush(); }
+
+// v_pr = the mean belt-end velocity of all bodies in a preliminary run (DESIGN §4), read on rank 0.
+double FixSorterPredict::read_linescan_speed(const std::string &path) {
+  double speed = 0.0;
+  std::string problem;
+  if (comm->me == 0) {
+    try {
+      const BeltEndSpeed measured = mean_crossing_speed(path, belt_end_x_);
+      speed = measured.mean_vx;
+      if (!(speed > 0.0)) problem = path + ": the mean belt-end speed is " + std::to_string(speed) + ", not > 0";
+      else if (screen)
+        std::fprintf(screen, "sorter/predict %s: line-scan speed v_pr = %.9g m/s from %ld bodies in %s\n", id, speed,
+                     measured.bodies, path.c_str());
+    } catch (const CrossingsFileError &e) {
+      problem = e.what();
+    }
+  }
+  problem = broadcast_text(world, problem);
+  if (!problem.empty()) error->all(FLERR, ("Fix sorter/predict: linescan from " + problem).c_str());
+  MPI_Bcast(&speed, 1, MPI_DOUBLE, 0, world);
+  return speed;
+}
 
 int FixSorterPredict::setmask() { return POST_FORCE | END_OF_STEP; }
 

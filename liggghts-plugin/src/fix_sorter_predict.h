@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// fix ID group sorter/predict linescan V | idealcv  file FILE [actuator FIX-ID] [keyword value ...]
+// fix ID group sorter/predict linescan V|from FILE | idealcv  file FILE [actuator FIX-ID] [keyword value ...]
 // The line-scan and ideal constant-velocity predictors of DESIGN §4: at a body's belt-end
 // crossing, predict when and where it meets the nozzle bar, and for a reject-colour body open
 // its valve around that time through a ValveActuator (sorter/nozzlebar).
@@ -43,6 +43,7 @@ class FixSorterPredict : public Fix {
 
  private:
   enum class Model { LineScan, IdealCV };
+  double read_linescan_speed(const std::string &path);
   void predict(const BodyState &body, double t0, const double *x0, const double *v0);
   int nozzle_at(double y) const;
   void flush();

@@ -20,6 +20,15 @@ std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &local
   return all;
 }
 
+std::string broadcast_text(MPI_Comm world, const std::string &text) {
+  int length = static_cast<int>(text.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  std::string result = text;
+  result.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(&result[0], length, MPI_CHAR, 0, world);
+  return result;
+}
+
 void sort_rows(std::vector<double> &rows, int width, const std::vector<int> &key_columns) {
   const std::size_t n = rows.size() / static_cast<std::size_t>(width);
   std::vector<std::size_t> order(n);

@@ -6,6 +6,7 @@
 
 #include <mpi.h>
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -13,6 +14,9 @@ namespace LAMMPS_NS {
 // Collective. `local` holds this rank's rows (whole rows of a fixed width); returns all ranks' rows
 // on rank 0 (rank 0's first, then rank 1's, ...) and an empty vector elsewhere.
 std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &local);
+
+// Collective: rank 0's `text` on every rank (e.g. an error message only rank 0 could form).
+std::string broadcast_text(MPI_Comm world, const std::string &text);
 
 // Sorts rows of `width` values lexicographically by the given columns (stable otherwise).
 void sort_rows(std::vector<double> &rows, int width, const std::vector<int> &key_columns);

@@ -7,6 +7,7 @@ help      `sorter-liggghts -h` is `liggghts -h` with our fix styles added to the
 options   -in, -var, -echo, -log and -screen act as in liggghts: same log and screen files
 clear     a sorter style works again after `clear` (two passes through one script)
 version   with a libliggghts of another version the launcher stops with one clear message"""
+import glob
 import os
 import re
 import shutil
@@ -17,7 +18,17 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import scene_runner as sr  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OUR_STYLES = ("sorter/crossings",)
+PLUGIN_SOURCES = os.path.join(HERE, "..", "..", "..", "liggghts-plugin", "src")
+
+
+def our_styles():
+    """The style names declared by FixStyle(...) in the plugin's fix_sorter_*.h headers."""
+    names = []
+    for header in sorted(glob.glob(os.path.join(PLUGIN_SOURCES, "fix_sorter_*.h"))):
+        with open(header) as f:
+            names += re.findall(r"^FixStyle\(([^,]+),", f.read(), flags=re.M)
+    sr.check("sorter/crossings" in names, "no FixStyle(sorter/crossings, ...) in %s" % PLUGIN_SOURCES)
+    return names
 
 
 def run(command, cwd, env=None):
@@ -44,14 +55,15 @@ def test_help(args):
     sr.check(ours.returncode == native.returncode,
              "exit status %d, liggghts -h gives %d" % (ours.returncode, native.returncode))
     ours_names, native_names = fix_style_names(ours.stdout), fix_style_names(native.stdout)
-    for style in OUR_STYLES:
+    styles = our_styles()
+    for style in styles:
         sr.check(style in ours_names, "%s missing from the fix styles of -h" % style)
-    sr.check([n for n in ours_names if n not in OUR_STYLES] == native_names,
+    sr.check([n for n in ours_names if n not in styles] == native_names,
              "the native fix styles differ from liggghts -h")
     outside = lambda text: re.sub(r"\* Fix styles\n\n.*?\n\n", "", text, flags=re.S)
     sr.check(outside(ours.stdout) == outside(native.stdout), "-h differs from liggghts -h outside the fix styles")
     print("-h: %d native fix styles and %s, exit status %d as liggghts" %
-          (len(native_names), ", ".join(OUR_STYLES), ours.returncode))
+          (len(native_names), ", ".join(styles), ours.returncode))
 
 
 def test_options(args):

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Scene tests of fix sorter/predict (its example: a preliminary run, then both predictors).
+
+example    each prediction against DESIGN §4 evaluated here from the belt-end crossings of the
+           ground-truth record: line scan t = t0 + 0.075 / v_pr, y = y0 with v_pr the mean
+           belt-end speed of the preliminary run; ideal CV t = t0 + 0.075 / vx,
+           y = y0 + vy 0.075 / vx; nozzle floor((y + 0.09) / 0.01125); valve from t - d/2 to
+           t + d/2. Ideal CV must meet the actual bar crossing within 1e-4 s and 0.1 mm (free
+           flight), and be closer to it than line scan. With --np 2: the same files as on one rank.
+bad_input  wrong arguments stop with an error that names the style and the mistake"""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import scene_runner as sr  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+EXAMPLE = os.path.join(HERE, "..", "..", "..", "liggghts-plugin", "examples", "predict")
+BAR, PITCH, Y_MIN, DURATION = 0.075, 0.18 / 16, -0.09, 0.005
+OUTPUTS = ("preliminary.csv", "crossings.csv", "linescan.csv", "idealcv.csv")
+
+
+def first_forward(rows, plane):
+    out = {}
+    for r in rows:
+        if r["plane"] == plane and r["direction"] == 1 and (r["id"] not in out or r["t"] < out[r["id"]]["t"]):
+            out[r["id"]] = r
+    return out
+
+
+def close(a, b, tolerance, what):
+    sr.check(abs(a - b) <= tolerance, "%s: %.9f, expected %.9f" % (what, a, b))
+
+
+def check_predictions(run_dir):
+    preliminary = first_forward(sr.read_csv(os.path.join(run_dir, "preliminary.csv")), 0.0)
+    truth = sr.read_csv(os.path.join(run_dir, "crossings.csv"))
+    belt_end, bar = first_forward(truth, 0.0), first_forward(truth, BAR)
+    v_pr = sum(r["vx"] for r in preliminary.values()) / len(preliminary)
+    worst = {}
+    for model in ("linescan", "idealcv"):
+        rows = sr.read_csv(os.path.join(run_dir, model + ".csv"))
+        sr.check(sorted(r["id"] for r in rows) == sorted(belt_end), "%s: not one prediction per body" % model)
+        worst[model] = 0.0
+        for p in rows:
+            c = belt_end[p["id"]]
+            what = "%s body %d" % (model, p["id"])
+            for column in ("t", "y", "vx", "vy"):
+                close(p[column + "_exit" if column in ("t", "y") else column], c[column], 1e-9, what + " " + column)
+            if model == "linescan":
+                t_bar, y_bar = c["t"] + BAR / v_pr, c["y"]
+            else:
+                t_bar, y_bar = c["t"] + BAR / c["vx"], c["y"] + c["vy"] * BAR / c["vx"]
+            close(p["t_bar"], t_bar, 2e-9, what + " t_bar")
+            close(p["y_bar"], y_bar, 2e-9, what + " y_bar")
+            nozzle = min(max(int((y_bar - Y_MIN) // PITCH), 0), 15)
+            sr.check(p["nozzle"] == nozzle, "%s: nozzle %d, expected %d" % (what, p["nozzle"], nozzle))
+            close(p["t_open"], t_bar - DURATION / 2, 2e-9, what + " t_open")
+            close(p["t_close"], t_bar + DURATION / 2, 2e-9, what + " t_close")
+            sr.check(p["scheduled"] == 0, what + ": scheduled a valve without an actuator")
+            sr.check(p["color"] == (1 if truth_type(truth, p["id"]) == 2 else 0), what + ": wrong colour class")
+            actual = bar[p["id"]]
+            worst[model] = max(worst[model], abs(actual["t"] - p["t_bar"]))
+            if model == "idealcv":
+                sr.check(abs(actual["t"] - p["t_bar"]) < 1e-4 and abs(actual["y"] - p["y_bar"]) < 1e-4,
+                         "%s misses the bar crossing: dt %.2e s, dy %.2e m" %
+                         (what, actual["t"] - p["t_bar"], actual["y"] - p["y_bar"]))
+    sr.check(worst["idealcv"] < worst["linescan"], "ideal CV is not closer to the truth than line scan: %s" % worst)
+    print("v_pr %.6f m/s; largest |actual - predicted| at the bar: line scan %.3e s, ideal CV %.3e s" %
+          (v_pr, worst["linescan"], worst["idealcv"]))
+
+
+def truth_type(truth, body):
+    return next(r["type"] for r in truth if r["id"] == body)
+
+
+BAD_ARGUMENTS = (
+    ("", "the model expects linescan V or idealcv, got nothing"),
+    ("kalman file p.csv", "expects the model linescan V or idealcv, got 'kalman'"),
+    ("linescan fast file p.csv", "linescan (the belt-end speed v_pr, or 'from FILE') expects a number, got 'fast'"),
+    ("linescan -1.0 file p.csv", "linescan expects a belt-end speed v_pr > 0"),
+    ("linescan from missing.csv file p.csv", "linescan from missing.csv: cannot read (No such file or directory)"),
+    ("linescan from malformed.csv file p.csv", "linescan from malformed.csv:3: column vx: expected a number, got 'fast'"),
+    ("idealcv", "expects the keyword 'file FILE'"),
+    ("idealcv file p.csv duration 0", "duration expects a valve activation time > 0"),
+    ("idealcv file p.csv bar -0.1", "the bar must lie downstream of the belt end (bar > belt_end)"),
+    ("idealcv file p.csv actuator nobar", "actuator nobar is not a fix ID of this run"),
+    ("idealcv file p.csv actuator gravity", "actuator gravity (fix gravity) does not drive valves"),
+    ("idealcv file p.csv nozzles 0 -0.09 0.09", "nozzles expects N >= 1 and y_lo < y_hi"),
+    ("idealcv file p.csv speed 3", "unknown keyword 'speed'"),
+)
+
+
+def check_bad_input(args):
+    for i, (arguments, expected) in enumerate(BAD_ARGUMENTS):
+        _, screen = sr.run_scene(args, HERE, "in.bad_arguments", "bad%d" % i, files=("malformed.csv",),
+                                 variables={"arguments": arguments}, expect_failure=True)
+        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
+        sr.check(len(errors) == 1 and ("Fix sorter/predict: " + expected) in errors[0],
+                 "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
+        print("%-44s -> %s" % (arguments, errors[0]))
+
+
+def main():
+    parser = sr.arguments(__doc__)
+    parser.add_argument("--scene", choices=("example", "bad_input"), required=True)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args()
+    if args.scene == "bad_input":
+        check_bad_input(args)
+    else:
+        run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",))
+        check_predictions(run_dir)
+        if args.np > 1:
+            serial_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))
+            for name in OUTPUTS:
+                sr.check(sr.sorted_lines(os.path.join(serial_dir, name)) == sr.sorted_lines(os.path.join(run_dir, name)),
+                         "%s differs between np1 and np%d" % (name, args.np))
+            print("np1 and np%d: the same rows in %s" % (args.np, ", ".join(OUTPUTS)))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
