@@ -14,6 +14,7 @@ def arguments(description):
     parser.add_argument("--launcher", required=True, help="path of sorter-liggghts")
     parser.add_argument("--mpiexec", default="mpiexec", help="MPI launcher for runs on several ranks")
     parser.add_argument("--workdir", required=True, help="directory for the runs (recreated)")
+    parser.add_argument("--serial-dir", help="with --np > 1: the run on one rank to compare with (else rerun here)")
     return parser
 
 
@@ -33,7 +34,9 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
     env = dict(os.environ)
     if np > 1:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+        # Yielding while waiting keeps two ranks from spinning against each other on a busy machine.
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+                   OMPI_MCA_mpi_yield_when_idle="1")
     # errors="replace": LIGGGHTS-PUBLIC 3.8.0 adds a "tip of the day" to one error in ten, from freed
     # memory in Debian's build (Error::all), so the screen output is not always valid UTF-8.
     result = subprocess.run(command, cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -43,6 +46,18 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
         sys.stdout.write(result.stdout[-4000:])
         fail("%s: %s exited with %d" % (run_name, " ".join(command), result.returncode))
     return run_dir, result.stdout
+
+
+def compare_with_serial(args, run_dir, outputs, rerun):
+    """Checks that the files `outputs` of this run on args.np ranks hold the same rows as on one rank:
+    the run of --serial-dir, or rerun() -> directory of a serial run."""
+    serial_dir = args.serial_dir or rerun()
+    for name in outputs:
+        serial, parallel = sorted_lines(os.path.join(serial_dir, name)), sorted_lines(os.path.join(run_dir, name))
+        differing = [(a, b) for a, b in zip(serial, parallel) if a != b]
+        check(len(serial) == len(parallel) and not differing, "%s: np1 and np%d differ: %d vs %d lines, first %s" %
+              (name, args.np, len(serial), len(parallel), differing[:1]))
+    print("np1 and np%d: the same rows in %s" % (args.np, ", ".join(outputs)))
 
 
 def read_csv(path):

@@ -1,16 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 foreach(scene belt_spheres free_flight belt_clumps)
-  foreach(np 1 2)
-    set(name plugin.crossings.${scene}.np${np})
-    add_test(NAME ${name}
-             COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_crossings.py --scene ${scene} --np ${np}
-                     --launcher ${SORTER_LIGGGHTS} --mpiexec ${SORTER_MPIEXEC}
-                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/${scene}_np${np})
-    set_tests_properties(${name} PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
-  endforeach()
+  sorter_scene_pair(plugin.crossings.${scene} ${CMAKE_CURRENT_SOURCE_DIR}/check_crossings.py --scene ${scene})
 endforeach()
-
-add_test(NAME plugin.crossings.bad_input
-         COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_crossings.py --scene bad_input
-                 --launcher ${SORTER_LIGGGHTS} --workdir ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
-set_tests_properties(plugin.crossings.bad_input PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
+sorter_scene_test(plugin.crossings.bad_input ${CMAKE_CURRENT_SOURCE_DIR}/check_crossings.py --scene bad_input)

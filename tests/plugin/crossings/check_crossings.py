@@ -121,14 +121,8 @@ def main():
         check_parabola(bodies)
 
     if args.np > 1:
-        serial_dir, _ = sr.run_scene(args, scene_dir, input_name, "np1", np=1, files=files)
-        serial = sr.sorted_lines(os.path.join(serial_dir, "crossings.csv"))
-        parallel = sr.sorted_lines(csv_path)
-        differing = [(s, p) for s, p in zip(serial, parallel) if s != p]
-        sr.check(len(serial) == len(parallel) and not differing,
-                 "np1 and np%d differ: %d vs %d rows, first difference %s" %
-                 (args.np, len(serial), len(parallel), differing[:1]))
-        print("np1 and np%d: the same %d rows" % (args.np, len(serial) - 1))
+        sr.compare_with_serial(args, run_dir, ("crossings.csv",), lambda: sr.run_scene(
+            args, scene_dir, input_name, "np1", np=1, files=files)[0])
     print("PASS")
 
 

@@ -8,9 +8,6 @@ foreach(what help options clear version)
   if(what MATCHES "help|options" AND NOT LIGGGHTS_EXECUTABLE)
     continue()
   endif()
-  add_test(NAME plugin.launcher.${what}
-           COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py --test ${what}
-                   --launcher ${SORTER_LIGGGHTS} --liggghts ${LIGGGHTS_EXECUTABLE} --library ${LIGGGHTS_LIBRARY}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/${what})
-  set_tests_properties(plugin.launcher.${what} PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
+  sorter_scene_test(plugin.launcher.${what} ${CMAKE_CURRENT_SOURCE_DIR}/check_launcher.py --test ${what}
+                    --liggghts ${LIGGGHTS_EXECUTABLE} --library ${LIGGGHTS_LIBRARY})
 endforeach()

@@ -113,11 +113,8 @@ def main():
         run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",))
         check_predictions(run_dir)
         if args.np > 1:
-            serial_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))
-            for name in OUTPUTS:
-                sr.check(sr.sorted_lines(os.path.join(serial_dir, name)) == sr.sorted_lines(os.path.join(run_dir, name)),
-                         "%s differs between np1 and np%d" % (name, args.np))
-            print("np1 and np%d: the same rows in %s" % (args.np, ", ".join(OUTPUTS)))
+            sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: sr.run_scene(
+                args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))[0])
     print("PASS")
 
 

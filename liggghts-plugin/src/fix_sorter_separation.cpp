@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "fix_sorter_separation.h"
+
+#include "fix_args.h"
+#include "fix_sorter_predict.h"
+#include "gather_rows.h"
+#include "root_csv_file.h"
+
+#include "comm.h"
+#include "error.h"
+#include "modify.h"
+#include "update.h"
+
+#include <mpi.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace LAMMPS_NS {
+
+using namespace FixConst;
+
+namespace {
+
+constexpr const char *kStyle = "sorter/separation";
+constexpr const char *kHeader =
+    "id,clump,type,color,mass,compartment,ejected,t_catch,x_catch,y_catch,"
+    "t_belt_end,y_belt_end,vx_belt_end,vy_belt_end,t_bar,y_bar";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A record as gathered to rank 0.
+enum Column { kClump, kTag, kType, kMass, kBeltEnd, kBar = kBeltEnd + 4, kCompartment = kBar + 2, kCaught,
+              kPresent = kCaught + 3, kTargeted, kRowWidth };
+
+std::int64_t key_of(bool clump, int tag) { return (static_cast<std::int64_t>(clump) << 32) | static_cast<std::uint32_t>(tag); }
+
+// The earlier of two events whose time is in column `t` of a block of `n` values (NaN: no event).
+void keep_earlier(double *mine, const double *other, int n) {
+  if (std::isnan(other[0])) return;
+  if (std::isnan(mine[0]) || other[0] < mine[0]) std::copy(other, other + n, mine);
+}
+
+void print_value(FILE *out, double value, const char *format) {
+  std::fputc(',', out);
+  if (!std::isnan(value)) std::fprintf(out, format, value);
+}
+
+}  // namespace
+
+FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) : Fix(lammps, narg, arg), bodies_(lammps) {
+  FixArgs args(lmp, kStyle, narg, arg);
+  bool splitter = false, catch_level = false;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (args.is(iarg, "file")) {
+      args.require(iarg + 1, "file", "a file name");
+      filename_ = arg[iarg + 1];
+      iarg += 2;
+    } else if (args.is(iarg, "splitter")) {
+      for (int k = 0; k < 3; ++k) splitter_point_[k] = args.number(iarg + 1 + k, "splitter (a point PX PY PZ of the plane)");
+      for (int k = 0; k < 3; ++k)
+        splitter_normal_[k] = args.number(iarg + 4 + k, "splitter (the normal NX NY NZ towards the reject side)");
+      const double length = std::sqrt(splitter_normal_[0] * splitter_normal_[0] + splitter_normal_[1] * splitter_normal_[1] +
+                                      splitter_normal_[2] * splitter_normal_[2]);
+      if (!(length > 0.0)) args.fail("splitter expects a normal NX NY NZ of non-zero length");
+      for (double &n : splitter_normal_) n /= length;
+      splitter = true;
+      iarg += 7;
+    } else if (args.is(iarg, "catch_z")) {
+      catch_z_ = args.number(iarg + 1, "catch_z");
+      catch_level = true;
+      iarg += 2;
+    } else if (args.is(iarg, "belt_end")) {
+      belt_end_x_ = args.number(iarg + 1, "belt_end");
+      iarg += 2;
+    } else if (args.is(iarg, "bar")) {
+      bar_x_ = args.number(iarg + 1, "bar");
+      iarg += 2;
+    } else if (args.is(iarg, "predict")) {
+      args.require(iarg + 1, "predict", "the ID of a sorter/predict fix");
+      predict_ids_.emplace_back(arg[iarg + 1]);
+      iarg += 2;
+    } else if (args.is(iarg, "reject_types")) {
+      iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
+    } else {
+      args.unknown_keyword(iarg);
+    }
+  }
+  if (filename_.empty()) args.fail("expects the keyword 'file FILE'");
+  if (!splitter) args.fail("expects the keyword 'splitter PX PY PZ NX NY NZ' (the plane between the compartments)");
+  if (!catch_level) args.fail("expects the keyword 'catch_z Z' (the height at which a body has fallen into a compartment)");
+
+  RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
+}
+
+int FixSorterSeparation::setmask() { return POST_FORCE | END_OF_STEP; }
+
+void FixSorterSeparation::init() {
+  bodies_.init();
+  predictors_.clear();
+  for (const std::string &predict_id : predict_ids_) {
+    const int index = modify->find_fix(predict_id.c_str());
+    auto *predictor = index < 0 ? nullptr : dynamic_cast<FixSorterPredict *>(modify->fix[index]);
+    if (!predictor)
+      error->all(FLERR, ("Fix sorter/separation: predict " + predict_id + " is not the ID of a sorter/predict fix").c_str());
+    predictors_.push_back(predictor);
+  }
+}
+
+FixSorterSeparation::Record &FixSorterSeparation::record_of(const BodyState &b) {
+  const auto inserted = records_.try_emplace(key_of(b.clump, b.tag));
+  Record &r = inserted.first->second;
+  if (inserted.second) {
+    r.type = b.type;
+    r.mass = b.mass;
+    std::fill(r.belt_end, r.belt_end + 4, kNaN);
+    std::fill(r.bar, r.bar + 2, kNaN);
+    std::fill(r.caught, r.caught + 3, kNaN);
+  }
+  return r;
+}
+
+void FixSorterSeparation::setup(int) {
+  bodies_.update();
+  for (const BodyState &b : bodies_.bodies())
+    if (b.mask & groupbit) record_of(b);
+}
+
+void FixSorterSeparation::post_force(int) {
+  bodies_.update();
+  step_.start_step(bodies_, update->dt);
+}
+
+void FixSorterSeparation::end_of_step() {
+  bodies_.update();
+  for (const BodyState &b : bodies_.bodies())
+    if (b.mask & groupbit) record_of(b);
+
+  const double t_end = update->get_cur_time();
+  std::vector<PlaneCrossing> found;
+  step_.find(bodies_, groupbit, 0, {belt_end_x_, bar_x_}, t_end, found);
+  for (const PlaneCrossing &c : found) {
+    if (c.direction < 0) continue;
+    Record &r = record_of(bodies_[c.body]);
+    if (c.plane == 0) {
+      const double event[4] = {c.t, c.x[1], c.v[0], c.v[1]};
+      keep_earlier(r.belt_end, event, 4);
+    } else {
+      const double event[2] = {c.t, c.x[1]};
+      keep_earlier(r.bar, event, 2);
+    }
+  }
+
+  found.clear();
+  step_.find(bodies_, groupbit, 2, {catch_z_}, t_end, found);
+  for (const PlaneCrossing &c : found) {
+    Record &r = record_of(bodies_[c.body]);
+    if (c.direction > 0 || r.compartment != kNone) continue;
+    double side = 0.0;
+    for (int k = 0; k < 3; ++k) side += (c.x[k] - splitter_point_[k]) * splitter_normal_[k];
+    r.compartment = side > 0.0 ? kReject : kAccept;
+    r.caught[0] = c.t;
+    r.caught[1] = c.x[0];
+    r.caught[2] = c.x[1];
+  }
+}
+
+void FixSorterSeparation::post_run() { write(); }
+
+// Collective: gathers every rank's records to rank 0, merges them per body (a body that moved
+// between ranks has a record on each) and rewrites the file.
+void FixSorterSeparation::write() {
+  bodies_.update();
+  std::set<std::int64_t> present;
+  for (const BodyState &b : bodies_.bodies()) present.insert(key_of(b.clump, b.tag));
+
+  std::vector<double> rows;
+  rows.reserve(records_.size() * kRowWidth);
+  for (const auto &entry : records_) {
+    const bool clump = (entry.first >> 32) != 0;
+    const int tag = static_cast<int>(entry.first & 0xffffffff);
+    const Record &r = entry.second;
+    bool targeted = false;
+    for (const FixSorterPredict *p : predictors_) targeted = targeted || p->targeted().count({clump, tag}) > 0;
+    double row[kRowWidth];
+    row[kClump] = clump ? 1 : 0;
+    row[kTag] = tag;
+    row[kType] = r.type;
+    row[kMass] = r.mass;
+    std::copy(r.belt_end, r.belt_end + 4, row + kBeltEnd);
+    std::copy(r.bar, r.bar + 2, row + kBar);
+    row[kCompartment] = r.compartment;
+    std::copy(r.caught, r.caught + 3, row + kCaught);
+    row[kPresent] = present.count(entry.first) ? 1 : 0;
+    row[kTargeted] = targeted ? 1 : 0;
+    rows.insert(rows.end(), row, row + kRowWidth);
+  }
+  const std::vector<double> all = gather_rows(world, rows);
+
+  int error_number = 0;
+  if (comm->me == 0) {
+    std::map<std::pair<int, int>, std::vector<double>> merged;  // (clump, tag), sorted
+    for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
+      const double *row = &all[r];
+      auto inserted = merged.try_emplace({static_cast<int>(row[kClump]), static_cast<int>(row[kTag])},
+                                         row, row + kRowWidth);
+      if (inserted.second) continue;
+      double *m = inserted.first->second.data();
+      keep_earlier(m + kBeltEnd, row + kBeltEnd, 4);
+      keep_earlier(m + kBar, row + kBar, 2);
+      if (!std::isnan(row[kCaught]) && (std::isnan(m[kCaught]) || row[kCaught] < m[kCaught])) {
+        m[kCompartment] = row[kCompartment];
+        std::copy(row + kCaught, row + kCaught + 3, m + kCaught);
+      }
+      m[kPresent] = std::max(m[kPresent], row[kPresent]);
+      m[kTargeted] = std::max(m[kTargeted], row[kTargeted]);
+    }
+
+    const std::string partial = filename_ + ".part";
+    FILE *out = std::fopen(partial.c_str(), "w");
+    if (out) {
+      std::fprintf(out, "%s\n", kHeader);
+      for (const auto &entry : merged) {
+        const double *m = entry.second.data();
+        const int compartment = static_cast<int>(m[kCompartment]);
+        const char *where = compartment == kAccept   ? "accept"
+                            : compartment == kReject ? "reject"
+                            : m[kPresent] > 0        ? "machine"
+                                                     : "lost";
+        std::fprintf(out, "%d,%d,%.0f,%d,%.12g,%s,", entry.first.second, entry.first.first, m[kType],
+                     colours_.colour_class(static_cast<int>(m[kType])), m[kMass], where);
+        if (!predictors_.empty()) std::fprintf(out, "%.0f", m[kTargeted]);
+        print_value(out, m[kCaught], "%.9f");
+        print_value(out, m[kCaught + 1], "%.9f");
+        print_value(out, m[kCaught + 2], "%.9f");
+        for (int k = 0; k < 4; ++k) print_value(out, m[kBeltEnd + k], "%.9f");
+        for (int k = 0; k < 2; ++k) print_value(out, m[kBar + k], "%.9f");
+        std::fputc('\n', out);
+      }
+      if (std::fclose(out) != 0 || std::rename(partial.c_str(), filename_.c_str()) != 0) error_number = errno ? errno : EIO;
+    } else {
+      error_number = errno;
+    }
+  }
+  MPI_Bcast(&error_number, 1, MPI_INT, 0, world);
+  if (error_number != 0)
+    error->all(FLERR, ("Fix sorter/separation: cannot write " + filename_ + ": " + std::strerror(error_number)).c_str());
+}
+
+}  // namespace LAMMPS_NS
