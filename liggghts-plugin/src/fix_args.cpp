@@ -26,6 +26,17 @@ void FixArgs::require(int i, const char *what, const char *expected) const {
   fail((std::string(what) + " expects " + expected + ", got nothing").c_str());
 }
 
+std::string FixArgs::text(int i, const char *what, const char *expected) const {
+  require(i, what, expected);
+  return arg_[i];
+}
+
+int FixArgs::steps(int i, const char *what) const {
+  const long value = integer(i, what);
+  if (value < 1 || value > 1000000000L) fail((std::string(what) + " expects a number of steps >= 1").c_str());
+  return static_cast<int>(value);
+}
+
 double FixArgs::number(int i, const char *what) const {
   require(i, what, "a number");
   if (!is_number(arg_[i])) fail((std::string(what) + " expects a number, got '" + arg_[i] + "'").c_str());

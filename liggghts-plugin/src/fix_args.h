@@ -4,6 +4,8 @@
 #ifndef LMP_SORTER_FIX_ARGS_H
 #define LMP_SORTER_FIX_ARGS_H
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class LAMMPS;
@@ -21,6 +23,10 @@ class FixArgs {
   long integer(int i, const char *what) const;
   // arg[i] exists (else: "`what` expects `expected`, got nothing").
   void require(int i, const char *what, const char *expected) const;
+  // arg[i] as a word such as a file name or fix ID (it must exist).
+  std::string text(int i, const char *what, const char *expected) const;
+  // arg[i] as a number of time steps >= 1.
+  int steps(int i, const char *what) const;
 
   [[noreturn]] void fail(const char *message) const;
   [[noreturn]] void unknown_keyword(int i) const;

@@ -39,13 +39,10 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
 
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
-      args.require(iarg + 1, "file", "a file name");
-      filename = arg[iarg + 1];
+      filename = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
     } else if (args.is(iarg, "flush")) {
-      const long every = args.integer(iarg + 1, "flush");
-      if (every < 1) args.fail("flush expects a number of steps >= 1");
-      flush_every_ = static_cast<int>(every);
+      flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);

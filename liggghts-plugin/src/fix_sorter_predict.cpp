@@ -39,8 +39,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   if (args.is(iarg, "linescan")) {
     model_ = Model::LineScan;
     if (args.is(iarg + 1, "from")) {
-      args.require(iarg + 2, "linescan from", "the sorter/crossings file of a preliminary run");
-      speed_file = arg[iarg + 2];
+      speed_file = args.text(iarg + 2, "linescan from", "the sorter/crossings file of a preliminary run");
       iarg += 3;
     } else {
       linescan_speed_ = args.number(iarg + 1, "linescan (the belt-end speed v_pr, or 'from FILE')");
@@ -58,12 +57,10 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   bool nozzles_given = false;
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
-      args.require(iarg + 1, "file", "a file name");
-      filename = arg[iarg + 1];
+      filename = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
     } else if (args.is(iarg, "actuator")) {
-      args.require(iarg + 1, "actuator", "the ID of a valve fix (sorter/nozzlebar)");
-      actuator_id_ = arg[iarg + 1];
+      actuator_id_ = args.text(iarg + 1, "actuator", "the ID of a valve fix (sorter/nozzlebar)");
       iarg += 2;
     } else if (args.is(iarg, "belt_end")) {
       belt_end_x_ = args.number(iarg + 1, "belt_end");
@@ -84,9 +81,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
       nozzles_given = true;
       iarg += 4;
     } else if (args.is(iarg, "flush")) {
-      const long every = args.integer(iarg + 1, "flush");
-      if (every < 1) args.fail("flush expects a number of steps >= 1");
-      flush_every_ = static_cast<int>(every);
+      flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);

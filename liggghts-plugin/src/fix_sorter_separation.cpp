@@ -59,8 +59,7 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
   int iarg = 3;
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
-      args.require(iarg + 1, "file", "a file name");
-      filename_ = arg[iarg + 1];
+      filename_ = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
     } else if (args.is(iarg, "splitter")) {
       for (int k = 0; k < 3; ++k) splitter_point_[k] = args.number(iarg + 1 + k, "splitter (a point PX PY PZ of the plane)");
@@ -83,8 +82,7 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
       bar_x_ = args.number(iarg + 1, "bar");
       iarg += 2;
     } else if (args.is(iarg, "predict")) {
-      args.require(iarg + 1, "predict", "the ID of a sorter/predict fix");
-      predict_ids_.emplace_back(arg[iarg + 1]);
+      predict_ids_.push_back(args.text(iarg + 1, "predict", "the ID of a sorter/predict fix"));
       iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);

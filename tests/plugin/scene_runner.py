@@ -60,6 +60,18 @@ def compare_with_serial(args, run_dir, outputs, rerun):
     print("np1 and np%d: the same rows in %s" % (args.np, ", ".join(outputs)))
 
 
+def check_bad_arguments(args, scene_dir, input_name, style, cases, files=(), variables=None):
+    """Runs input_name once per (arguments, expected) of `cases` with -var arguments "..."; each run
+    must fail with exactly one ERROR line that contains "Fix <style>: <expected>"."""
+    for i, (arguments, expected) in enumerate(cases):
+        _, screen = run_scene(args, scene_dir, input_name, "bad%d" % i, files=files,
+                              variables=dict(variables or {}, arguments=arguments), expect_failure=True)
+        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
+        check(len(errors) == 1 and ("Fix %s: %s" % (style, expected)) in errors[0],
+              "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
+        print("%-50s -> %s" % (arguments, errors[0]))
+
+
 def read_csv(path):
     """Rows of a CSV file as dicts; values that are numbers become floats."""
     def value(text):

@@ -93,13 +93,7 @@ BAD_ARGUMENTS = (
 
 
 def check_bad_input(args):
-    for i, (arguments, expected) in enumerate(BAD_ARGUMENTS):
-        _, screen = sr.run_scene(args, HERE, "in.bad_arguments", "bad%d" % i, files=("malformed.csv",),
-                                 variables={"arguments": arguments}, expect_failure=True)
-        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
-        sr.check(len(errors) == 1 and ("Fix sorter/predict: " + expected) in errors[0],
-                 "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
-        print("%-44s -> %s" % (arguments, errors[0]))
+    sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/predict", BAD_ARGUMENTS, files=("malformed.csv",))
 
 
 def main():

@@ -83,13 +83,8 @@ BAD_ARGUMENTS = (
 
 
 def check_bad_input(args):
-    for i, (arguments, expected) in enumerate(BAD_ARGUMENTS):
-        _, screen = sr.run_scene(args, os.path.join(HERE, "..", "predict"), "in.bad_arguments", "bad%d" % i,
-                                 variables={"arguments": arguments, "style": "sorter/separation"}, expect_failure=True)
-        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
-        sr.check(len(errors) == 1 and ("Fix sorter/separation: " + expected) in errors[0],
-                 "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
-        print("%-60s -> %s" % (arguments, errors[0]))
+    sr.check_bad_arguments(args, os.path.join(HERE, "..", "predict"), "in.bad_arguments", "sorter/separation",
+                           BAD_ARGUMENTS, variables={"style": "sorter/separation"})
 
 
 def main():
