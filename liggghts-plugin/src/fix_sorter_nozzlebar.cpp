@@ -28,7 +28,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 constexpr const char *kStyle = "Fix sorter/nozzlebar";
-constexpr int kVectorSize = 8;
+constexpr int kVectorSize = 9;
 
 // Splits a body force F over its spheres (offsets r_i from the centre of mass) so that the shares
 // add up to F and their torque about the centre of mass is zero: the averaged jet force of the
@@ -232,6 +232,11 @@ void FixSorterNozzlebar::fail(const std::string &message) const {
   std::abort();  // not reached: Error::all ends the run
 }
 
+void FixSorterNozzlebar::fail_one(const std::string &message) const {
+  error->one(FLERR, (std::string(kStyle) + " " + id + ": " + message).c_str());
+  std::abort();  // not reached: Error::one aborts
+}
+
 // shape type T d phi phi_perp | shape template K d phi phi_perp; d = 'volume' takes the body's own.
 void FixSorterNozzlebar::parse_shape(int narg, char **arg, int &iarg) {
   if (iarg + 5 >= narg) fail("keyword 'shape' expects 'type T d phi phi_perp' or 'template K d phi phi_perp'");
@@ -307,16 +312,10 @@ int FixSorterNozzlebar::valve_at(double y) const {
 }
 
 void FixSorterNozzlebar::schedule_opening(int valve, double t_open, double t_close) {
-  if (valve < 0 || valve >= bar_->valves()) {
-    const std::string msg = std::string(kStyle) + " " + id + ": valve " + std::to_string(valve) +
-                            " does not exist (valves 0 to " + std::to_string(bar_->valves() - 1) + ")";
-    error->one(FLERR, msg.c_str());
-  }
-  if (!std::isfinite(t_open) || !std::isfinite(t_close) || !(t_open < t_close)) {
-    const std::string msg = std::string(kStyle) + " " + id + ": valve " + std::to_string(valve) +
-                            ": an opening needs finite times with t_open < t_close";
-    error->one(FLERR, msg.c_str());
-  }
+  if (valve < 0 || valve >= bar_->valves())
+    fail_one("valve " + std::to_string(valve) + " does not exist (valves 0 to " + std::to_string(bar_->valves() - 1) + ")");
+  if (!std::isfinite(t_open) || !std::isfinite(t_close) || !(t_open < t_close))
+    fail_one("valve " + std::to_string(valve) + ": an opening needs finite times with t_open < t_close");
   pending_.push_back({valve, t_open, t_close});
 }
 
@@ -452,11 +451,9 @@ void FixSorterNozzlebar::apply_drag(double dt_kick) {
       } else if (!body.clump) {
         shape = {2.0 * radii[0], 1.0, 1.0};  // a plain sphere is its own volume-equivalent sphere
       } else {
-        const std::string msg = std::string(kStyle) + " " + id + ": a clump of atom type " + std::to_string(body.type) +
-                                " (template " + std::to_string(clump_template) +
-                                ") entered the jet field without a shape: add 'shape type " +
-                                std::to_string(body.type) + " d phi phi_perp' or 'shape template ...'";
-        error->one(FLERR, msg.c_str());
+        fail_one("a clump of atom type " + std::to_string(body.type) + " (template " + std::to_string(clump_template) +
+                 ") entered the jet field without a shape: add 'shape type " + std::to_string(body.type) +
+                 " d phi phi_perp' or 'shape template " + std::to_string(clump_template) + " d phi phi_perp'");
       }
       if (!(shape.diameter > 0.0)) {
         const double volume = body.clump ? ms->volume(body.ms_index) : 4.0 / 3.0 * pi * radii[0] * radii[0] * radii[0];
@@ -488,8 +485,9 @@ void FixSorterNozzlebar::apply_drag(double dt_kick) {
     int any = 0;
     MPI_Allreduce(&ghost_forces, &any, 1, MPI_INT, MPI_MAX, world);
     if (any) {
-      if (ghost_force_.size() < 3 * static_cast<std::size_t>(nall)) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);
+      if (!near) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);  // nothing of ours to send
       comm->reverse_comm_fix(this);
+      ++split_body_steps_;
     }
   }
 }
@@ -498,7 +496,7 @@ int FixSorterNozzlebar::pack_reverse_comm(int n, int first, double *buf) {
   int m = 0;
   for (int i = first; i < first + n; ++i)
     for (int d = 0; d < 3; ++d) buf[m++] = ghost_force_[3 * static_cast<std::size_t>(i) + d];
-  return m;
+  return 3;  // Comm::reverse_comm_fix wants the datums per atom
 }
 
 void FixSorterNozzlebar::unpack_reverse_comm(int n, int *list, double *buf) {
@@ -518,6 +516,7 @@ double FixSorterNozzlebar::compute_vector(int n) {
     case 3: return static_cast<double>(schedule_.late());
     case 4: case 5: case 6: local = force_sum_[n - 4]; break;
     case 7: local = stiffness_; op = MPI_MAX; break;
+    case 8: return static_cast<double>(split_body_steps_);
     default: return 0.0;
   }
   double global = 0.0;

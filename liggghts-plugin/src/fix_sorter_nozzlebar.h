@@ -50,7 +50,8 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   void synchronise_openings();
   void load_field();
   const sorter::drag::Shape *shape_of(const BodyState &body, int clump_template) const;
-  [[noreturn]] void fail(const std::string &message) const;
+  [[noreturn]] void fail(const std::string &message) const;      // collective (Error::all)
+  [[noreturn]] void fail_one(const std::string &message) const;  // this rank only (Error::one)
 
   std::string field_path_;
   std::unique_ptr<sorter::jet::JetBar> bar_;
@@ -72,6 +73,7 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   double force_sum_[3] = {0.0, 0.0, 0.0};
   double stiffness_ = 0.0;
   int valves_open_ = 0;
+  long split_body_steps_ = 0;  // force evaluations that sent sphere shares to another rank
 };
 
 }  // namespace LAMMPS_NS

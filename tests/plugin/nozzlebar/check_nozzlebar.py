@@ -10,6 +10,8 @@ bad_input: wrong keywords and files give clear errors naming the keyword or file
 """
 import math
 import os
+import shutil
+import subprocess
 import sys
 
 import numpy as np
@@ -198,6 +200,10 @@ def parallel(args):
         start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
         runs[np_] = (sorted(lines[start + 1:], key=lambda l: int(l.split()[0])), out)
     serial, parallel_rows = runs[1][0], runs[2][0]
+    # Thermo's last column: force evaluations that sent sphere shares of a body to the other rank.
+    split = [float(line.split()[-1]) for line in runs[2][1].splitlines() if line.strip().startswith("4400 ")]
+    sr.check(split and split[-1] > 0, "no body was split between the ranks inside the jets: the scene tests nothing")
+    print("np2: %d force evaluations pushed bodies split between the ranks" % split[-1])
     sr.check(len(serial) == len(parallel_rows) and len(serial) > 0,
              "np1 has %d atoms, np2 %d" % (len(serial), len(parallel_rows)))
     worst = 0.0
@@ -231,11 +237,26 @@ def bad_input(args):
          "bad.jet:6: expected a velocity component [m/s] (a finite number), found 'nan'"),
     ]
     for label, fix_args, expected in cases:
-        run_dir, out = sr.run_scene(args, HERE, "in.bad", "bad_" + label.replace(" ", "_"), files=files + (bad,),
-                                    variables=dict(jet_args=fix_args), expect_failure=True)
+        out = run_failing(args, "bad_" + label.replace(" ", "_"), files + (bad,), fix_args)
         sr.check(expected in out, "%s: expected the message '%s', got:\n%s" % (label, expected, out[-1500:]))
         sr.check("Fix sorter/nozzlebar" in out, "%s: the message does not name the fix" % label)
         print("%-20s -> %s" % (label, expected))
+
+
+def run_failing(args, name, files, jet_args):
+    """Runs in.bad, which must fail; returns its output. Debian's LIGGGHTS 3.8 sometimes prints a
+    second, garbled copy of an error raised during a run's setup while it shuts down, so the output
+    is decoded leniently (scene_runner decodes strictly)."""
+    run_dir = os.path.join(args.workdir, name)
+    shutil.rmtree(run_dir, ignore_errors=True)
+    os.makedirs(run_dir)
+    for path in ("in.bad",) + tuple(files):
+        shutil.copy(os.path.join(HERE, path), run_dir)
+    result = subprocess.run(["nice", args.launcher, "-in", "in.bad", "-log", "log.liggghts", "-var", "jet_args", jet_args],
+                            cwd=run_dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
+    out = result.stdout.decode("utf-8", errors="replace")
+    sr.check(result.returncode != 0, "%s: the run succeeded, expected an error:\n%s" % (name, out[-1500:]))
+    return out
 
 
 def main():
