@@ -36,19 +36,30 @@ double drag_coefficient(double re, double sphericity, double crosswise_sphericit
          3.0 / (std::sqrt(re) * std::pow(sphericity, 0.75)) + newton_term(sphericity, crosswise_sphericity);
 }
 
-double friction_coefficient(double slip_speed, const Shape& shape, const Fluid& fluid, double voidfraction) {
-  const double d = shape.diameter;
-  const double phi = shape.sphericity;
-  const double phi_perp = shape.crosswise_sphericity;
+FrictionLaw::FrictionLaw(double sphericity, double crosswise_sphericity, const Fluid& fluid, double voidfraction)
+    : fluid_(fluid),
+      voidfraction_(voidfraction),
+      nu_eps_(fluid.viscosity / (voidfraction * fluid.density)),
+      viscous_(8.0 / std::sqrt(crosswise_sphericity) + 16.0 / std::sqrt(sphericity)),
+      intermediate_(3.0 / std::pow(sphericity, 0.75)),
+      newton_(newton_term(sphericity, crosswise_sphericity)) {}
+
+double FrictionLaw::operator()(double slip_speed, double diameter) const {
   // Re / |w| = eps rho d / mu, so C_D |w| = (8/sqrt(phi_perp) + 16/sqrt(phi)) nu_eps / d
-  //   + 3 phi^(-3/4) sqrt(nu_eps |w| / d) + newton |w|, with nu_eps = mu / (eps rho).
-  const double nu_eps = fluid.viscosity / (voidfraction * fluid.density);
-  const double cd_times_slip = (8.0 / std::sqrt(phi_perp) + 16.0 / std::sqrt(phi)) * nu_eps / d +
-                               3.0 / std::pow(phi, 0.75) * std::sqrt(nu_eps * slip_speed / d) +
-                               newton_term(phi, phi_perp) * slip_speed;
-  const double area = 0.25 * pi * d * d;
-  const double re = reynolds(slip_speed, shape, fluid, voidfraction);
-  return 0.5 * fluid.density * cd_times_slip * area * std::pow(voidfraction, 1.0 - chi(re));
+  //   + 3 phi^(-3/4) sqrt(nu_eps |w| / d) + newton |w|: finite at zero slip.
+  const double cd_times_slip =
+      viscous_ * nu_eps_ / diameter + intermediate_ * std::sqrt(nu_eps_ * slip_speed / diameter) + newton_ * slip_speed;
+  const double area = 0.25 * pi * diameter * diameter;
+  double voidage = 1.0;  // eps^(1 - chi), 1 in clear fluid
+  if (voidfraction_ != 1.0) {
+    const double re = voidfraction_ * fluid_.density * diameter * slip_speed / fluid_.viscosity;
+    voidage = std::pow(voidfraction_, 1.0 - chi(re));
+  }
+  return 0.5 * fluid_.density * cd_times_slip * area * voidage;
+}
+
+double friction_coefficient(double slip_speed, const Shape& shape, const Fluid& fluid, double voidfraction) {
+  return FrictionLaw(shape.sphericity, shape.crosswise_sphericity, fluid, voidfraction)(slip_speed, shape.diameter);
 }
 
 double relaxation_factor(double x) {

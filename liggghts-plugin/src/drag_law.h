@@ -47,6 +47,23 @@ double drag_coefficient(double re, double sphericity, double crosswise_sphericit
 /// beta(0) is the Stokes limit (3 pi mu d for a sphere in clear fluid).
 double friction_coefficient(double slip_speed, const Shape& shape, const Fluid& fluid, double voidfraction);
 
+/// beta(slip, d) of friction_coefficient for one shape (phi, phi_perp) in one fluid, with the
+/// shape's constants (the Newton term needs three transcendental calls) worked out once.
+class FrictionLaw {
+ public:
+  FrictionLaw(double sphericity, double crosswise_sphericity, const Fluid& fluid, double voidfraction);
+  /// beta [kg/s] for the slip speed |u_f - u_p| and the volume-equivalent diameter d.
+  double operator()(double slip_speed, double diameter) const;
+
+ private:
+  Fluid fluid_;
+  double voidfraction_;
+  double nu_eps_;         // mu / (eps rho)
+  double viscous_;        // 8/sqrt(phi_perp) + 16/sqrt(phi)
+  double intermediate_;   // 3 / phi^(3/4)
+  double newton_;         // newton_term(phi, phi_perp)
+};
+
 /// (1 - exp(-x)) / x for x >= 0, accurate also for small x (1 at x = 0).
 double relaxation_factor(double x);
 

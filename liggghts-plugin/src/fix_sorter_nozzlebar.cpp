@@ -28,7 +28,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 constexpr const char *kStyle = "Fix sorter/nozzlebar";
-constexpr int kVectorSize = 9;
+constexpr int kVectorSize = 10;
 
 // Splits a body force F over its spheres (offsets r_i from the centre of mass) so that the shares
 // add up to F and their torque about the centre of mass is zero: the averaged jet force of the
@@ -89,7 +89,10 @@ void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &r
 }  // namespace
 
 FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
-    : Fix(instance, narg, arg), schedule_(1), last_force_time_(-HUGE_VAL), bodies_(instance) {
+    : Fix(instance, narg, arg),
+      schedule_(1),
+      last_force_time_(-HUGE_VAL),
+      sphere_shape_{0.0, sorter::drag::FrictionLaw(1.0, 1.0, sorter::drag::air, 1.0)} {
   sorter::jet::BarPlacement placement;
   placement.axis = {0.0, 1.0, 0.0};
   placement.pitch = 0.18 / 16.0;
@@ -218,6 +221,15 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
   }
   open_.assign(static_cast<std::size_t>(placement.valves), 0);
 
+  // The drag constants of every shape, now that the fluid is known.
+  const auto law = [&](const Shape &shape) {
+    return DragShape{shape.diameter, sorter::drag::FrictionLaw(shape.sphericity, shape.crosswise_sphericity, fluid_,
+                                                               voidfraction_)};
+  };
+  for (const auto &[type, shape] : shapes_by_type_) shape_by_type_.emplace(type, law(shape));
+  for (const auto &[id_, shape] : shapes_by_template_) shape_by_template_.emplace(id_, law(shape));
+  sphere_shape_ = law({0.0, 1.0, 1.0});
+
   vector_flag = 1;
   size_vector = kVectorSize;
   global_freq = 1;
@@ -266,15 +278,16 @@ void FixSorterNozzlebar::parse_shape(int narg, char **arg, int &iarg) {
   const std::string problem = sorter::drag::validate(shape);
   if (!problem.empty()) fail("shape " + kind + " " + std::to_string(number) + ": " + problem);
   if (std::strcmp(arg[iarg + 3], "volume") == 0) shape.diameter = 0.0;
-  (kind == "type" ? shape_by_type_ : shape_by_template_)[static_cast<int>(number)] = shape;
+  (kind == "type" ? shapes_by_type_ : shapes_by_template_)[static_cast<int>(number)] = shape;
   iarg += 6;
 }
 
 int FixSorterNozzlebar::setmask() { return FixConst::POST_FORCE; }
 
 void FixSorterNozzlebar::init() {
-  bodies_.init();
-  if (FixMultisphere *ms = bodies_.multisphere()) {
+  // Prefix match: also multisphere/nointegration and the other variants.
+  multisphere_ = dynamic_cast<FixMultisphere *>(modify->find_fix_style("multisphere", 0));
+  if (FixMultisphere *ms = multisphere_) {
     // The fix-order trap: a per-sphere force fix after fix multisphere misses its setup sum,
     // i.e. the first half-kick of every run.
     int mine = -1, theirs = -1;
@@ -286,7 +299,7 @@ void FixSorterNozzlebar::init() {
       fail("define it before fix multisphere (" + std::string(ms->id) +
            "): otherwise its forces miss the first half step of every run");
   }
-  if (!shape_by_template_.empty() && !bodies_.multisphere())
+  if (!shape_by_template_.empty() && !multisphere_)
     fail("'shape template' needs fix multisphere (plain spheres have no template)");
 }
 
@@ -375,16 +388,22 @@ void FixSorterNozzlebar::load_field() {
   }
 }
 
-const Shape *FixSorterNozzlebar::shape_of(const BodyState &body, int clump_template) const {
-  if (body.clump) {
+const FixSorterNozzlebar::DragShape *FixSorterNozzlebar::shape_of(bool clump, int type, int clump_template) const {
+  if (clump) {
     const auto t = shape_by_template_.find(clump_template);
     if (t != shape_by_template_.end()) return &t->second;
   }
-  const auto s = shape_by_type_.find(body.type);
+  const auto s = shape_by_type_.find(type);
   return s == shape_by_type_.end() ? nullptr : &s->second;
 }
 
 void FixSorterNozzlebar::apply_drag(double dt_kick) {
+  const double started = MPI_Wtime();
+  push_bodies(dt_kick);
+  seconds_ += MPI_Wtime() - started;
+}
+
+void FixSorterNozzlebar::push_bodies(double dt_kick) {
   const double dt = update->dt;
   const double now = update->get_cur_time();
   synchronise_openings();
@@ -396,100 +415,159 @@ void FixSorterNozzlebar::apply_drag(double dt_kick) {
   force_sum_[0] = force_sum_[1] = force_sum_[2] = 0.0;
   stiffness_ = 0.0;
 
-  // Cheap test first: does any sphere (owned or ghost) reach into the bar's bounds?
-  const auto &bounds = bar_->bounds();
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  bool near = false;
-  for (int i = 0; i < nall && !near; ++i) {
-    const double r = radius ? radius[i] : 0.0;
-    near = x[i][0] + r >= bounds[0][0] && x[i][0] - r <= bounds[1][0] && x[i][1] + r >= bounds[0][1] &&
-           x[i][1] - r <= bounds[1][1] && x[i][2] + r >= bounds[0][2] && x[i][2] - r <= bounds[1][2];
-  }
-  int ghost_forces = 0;
-  if (near) {
-    bodies_.update();
-    double **f = atom->f;
-    if (comm->nprocs > 1) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);
-    Multisphere *ms = bodies_.multisphere() ? &bodies_.multisphere()->data() : nullptr;
-    ScalarContainer<int> *templates =
-        ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
-    std::vector<sorter::jet::Sphere> spheres;
-    std::vector<Vec3> offsets;
-    std::vector<double> radii;
-    std::vector<Vec3> shares;
-    for (int b = 0; b < bodies_.size(); ++b) {
-      const BodyState &body = bodies_[b];
-      if (!(body.mask & groupbit)) continue;
-      bool overlaps = true;
-      for (int d = 0; d < 3; ++d) overlaps = overlaps && body.hi[d] >= bounds[0][d] && body.lo[d] <= bounds[1][d];
-      if (!overlaps) continue;
-
-      spheres.clear();
-      offsets.clear();
-      radii.clear();
-      for (const int *s = bodies_.spheres_begin(b); s != bodies_.spheres_end(b); ++s) {
-        const int i = *s;
-        const double r = radius ? radius[i] : 0.0;
-        spheres.push_back({{x[i][0], x[i][1], x[i][2]}, r});
-        double delta[3] = {x[i][0] - body.x[0], x[i][1] - body.x[1], x[i][2] - body.x[2]};
-        domain->minimum_image(delta);
-        offsets.push_back({delta[0], delta[1], delta[2]});
-        radii.push_back(r);
-      }
-      if (spheres.empty()) continue;
-      const sorter::jet::BodySample sample = bar_->sample_body(spheres, {body.x[0], body.x[1], body.x[2]}, open_);
-      if (!sample.in_field) continue;
-
-      const int clump_template = body.clump && templates ? (*templates)(body.ms_index) : 0;
-      const Shape *given = shape_of(body, clump_template);
-      Shape shape{};
-      if (given) {
-        shape = *given;
-      } else if (!body.clump) {
-        shape = {2.0 * radii[0], 1.0, 1.0};  // a plain sphere is its own volume-equivalent sphere
-      } else {
-        fail_one("a clump of atom type " + std::to_string(body.type) + " (template " + std::to_string(clump_template) +
-                 ") entered the jet field without a shape: add 'shape type " + std::to_string(body.type) +
-                 " d phi phi_perp' or 'shape template " + std::to_string(clump_template) + " d phi phi_perp'");
-      }
-      if (!(shape.diameter > 0.0)) {
-        const double volume = body.clump ? ms->volume(body.ms_index) : 4.0 / 3.0 * pi * radii[0] * radii[0] * radii[0];
-        shape.diameter = std::cbrt(6.0 * volume / pi);
-      }
-
-      const double slip[3] = {sample.velocity[0] - body.v[0], sample.velocity[1] - body.v[1],
-                              sample.velocity[2] - body.v[2]};
-      const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-      const double beta = sorter::drag::friction_coefficient(speed, shape, fluid_, voidfraction_);
-      const double gain = beta * sorter::drag::exponential_update_factor(beta, body.mass, dt_kick);
-      const double drag[3] = {gain * slip[0], gain * slip[1], gain * slip[2]};
-      ++bodies_in_field_;
-      stiffness_ = std::max(stiffness_, beta * dt / body.mass);
-      for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
-
-      torque_free_shares(offsets, radii, drag, shares);
-      int k = 0;
-      for (const int *s = bodies_.spheres_begin(b); s != bodies_.spheres_end(b); ++s, ++k) {
-        const int i = *s;
-        double *target = i < nlocal ? f[i] : &ghost_force_[3 * static_cast<std::size_t>(i)];
-        if (i >= nlocal) ghost_forces = 1;
-        for (int d = 0; d < 3; ++d) target[d] += shares[static_cast<std::size_t>(k)][d];
-      }
-    }
-  }
-  if (comm->nprocs > 1) {
+  const bool parallel = comm->nprocs > 1;
+  if (parallel) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);
+  const int ghost_forces = gather_candidates() ? push_candidates(dt_kick) : 0;
+  if (parallel) {
     // Spheres of a body owned here may be owned by a neighbour: send their shares home.
     int any = 0;
     MPI_Allreduce(&ghost_forces, &any, 1, MPI_INT, MPI_MAX, world);
     if (any) {
-      if (!near) ghost_force_.assign(3 * static_cast<std::size_t>(nall), 0.0);  // nothing of ours to send
       comm->reverse_comm_fix(this);
       ++split_body_steps_;
     }
   }
+}
+
+// The cheap test first: which spheres (owned or ghost) could belong to a body that reaches into
+// the bar's bounds? Every sphere of such a body lies within 3 bounding radii of the bounds.
+// Groups them by body: plain spheres (owned) are their own bodies, clump spheres go to the local
+// body that owns them (each sphere once: owned or first ghost). Returns false if none.
+bool FixSorterNozzlebar::gather_candidates() {
+  Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
+  double reach = 0.0;
+  if (ms)
+    for (int ib = 0; ib < ms->n_body(); ++ib) reach = std::max(reach, 3.0 * ms->r_bound(ib));
+  const auto &bounds = bar_->bounds();
+  const int nall = atom->nlocal + atom->nghost;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  candidates_.clear();
+  for (int i = 0; i < nall; ++i) {
+    const double m = std::max(reach, radius ? radius[i] : 0.0);
+    if (x[i][0] + m >= bounds[0][0] && x[i][0] - m <= bounds[1][0] && x[i][1] + m >= bounds[0][1] &&
+        x[i][1] - m <= bounds[1][1] && x[i][2] + m >= bounds[0][2] && x[i][2] - m <= bounds[1][2])
+      candidates_.push_back(i);
+  }
+  picked_.clear();
+  plain_.clear();
+  if (candidates_.empty()) return false;
+
+  if (ms && static_cast<int>(slot_of_body_.size()) < ms->n_body()) slot_of_body_.resize(ms->n_body(), -1);
+  pairs_.clear();  // (slot, atom)
+  for (const int i : candidates_) {
+    const int tag = multisphere_ ? multisphere_->belongs_to(i) : -1;
+    if (tag < 0) {
+      if (i < atom->nlocal) plain_.push_back(i);
+      continue;
+    }
+    const int ib = ms->map(tag);
+    if (ib < 0 || !domain->is_owned_or_first_ghost(i)) continue;
+    if (slot_of_body_[ib] < 0) {
+      slot_of_body_[ib] = static_cast<int>(picked_.size());
+      picked_.push_back(ib);
+    }
+    pairs_.push_back({slot_of_body_[ib], i});
+  }
+  // Spheres by body (counting sort), and the slots reset for the next call.
+  sphere_start_.assign(picked_.size() + 1, 0);
+  for (const auto &p : pairs_) ++sphere_start_[static_cast<std::size_t>(p.first) + 1];
+  for (std::size_t k = 0; k < picked_.size(); ++k) sphere_start_[k + 1] += sphere_start_[k];
+  sphere_list_.resize(pairs_.size());
+  fill_.assign(sphere_start_.begin(), sphere_start_.end() - 1);
+  for (const auto &p : pairs_) sphere_list_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(p.first)]++)] = p.second;
+  for (const int ib : picked_) slot_of_body_[ib] = -1;
+  return !picked_.empty() || !plain_.empty();
+}
+
+// Pushes the gathered bodies that lie in the field; returns 1 if a share went to a ghost sphere.
+int FixSorterNozzlebar::push_candidates(double dt_kick) {
+  Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
+  ScalarContainer<int> *templates = ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
+  const auto &bounds = bar_->bounds();
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  int ghost_forces = 0;
+
+  const auto push = [&](const int *first, const int *last, const double *xcm, const double *vcm, double mass,
+                        int type, int clump_template, double clump_volume) {
+    Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    int common_mask = ~0;
+    spheres_.clear();
+    offsets_.clear();
+    radii_.clear();
+    for (const int *s = first; s != last; ++s) {
+      const int i = *s;
+      const double r = radius ? radius[i] : 0.0;
+      common_mask &= mask[i];
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], x[i][d] - r);
+        hi[d] = std::max(hi[d], x[i][d] + r);
+      }
+      spheres_.push_back({{x[i][0], x[i][1], x[i][2]}, r});
+      double delta[3] = {x[i][0] - xcm[0], x[i][1] - xcm[1], x[i][2] - xcm[2]};
+      domain->minimum_image(delta);
+      offsets_.push_back({delta[0], delta[1], delta[2]});
+      radii_.push_back(r);
+    }
+    if (!(common_mask & groupbit)) return;
+    for (int d = 0; d < 3; ++d)
+      if (hi[d] < bounds[0][d] || lo[d] > bounds[1][d]) return;
+    const sorter::jet::BodySample sample = bar_->sample_body(spheres_, {xcm[0], xcm[1], xcm[2]}, open_);
+    if (!sample.in_field) return;
+
+    const DragShape *shape = shape_of(clump_template >= 0, type, clump_template);
+    if (!shape) {
+      if (clump_template >= 0)
+        fail_one("a clump of atom type " + std::to_string(type) + " (template " + std::to_string(clump_template) +
+                 ") entered the jet field without a shape: add 'shape type " + std::to_string(type) +
+                 " d phi phi_perp' or 'shape template " + std::to_string(clump_template) + " d phi phi_perp'");
+      shape = &sphere_shape_;  // a plain sphere is its own volume-equivalent sphere
+    }
+    double diameter = shape->diameter;
+    if (!(diameter > 0.0)) {
+      const double volume = clump_template >= 0 ? clump_volume : 4.0 / 3.0 * pi * radii_[0] * radii_[0] * radii_[0];
+      diameter = std::cbrt(6.0 * volume / pi);
+    }
+    const double slip[3] = {sample.velocity[0] - vcm[0], sample.velocity[1] - vcm[1], sample.velocity[2] - vcm[2]};
+    const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
+    const double beta = shape->law(speed, diameter);
+    const double gain = beta * sorter::drag::exponential_update_factor(beta, mass, dt_kick);
+    const double drag[3] = {gain * slip[0], gain * slip[1], gain * slip[2]};
+    ++bodies_in_field_;
+    stiffness_ = std::max(stiffness_, beta * update->dt / mass);
+    for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
+
+    torque_free_shares(offsets_, radii_, drag, shares_);
+    std::size_t k = 0;
+    for (const int *s = first; s != last; ++s, ++k) {
+      const int i = *s;
+      double *target = i < nlocal ? f[i] : &ghost_force_[3 * static_cast<std::size_t>(i)];
+      if (i >= nlocal) ghost_forces = 1;
+      for (int d = 0; d < 3; ++d) target[d] += shares_[k][d];
+    }
+  };
+
+  for (const int i : plain_) {
+    const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    push(&i, &i + 1, x[i], v[i], mass, atom->type[i], -1, 0.0);
+  }
+  for (std::size_t slot = 0; slot < picked_.size(); ++slot) {
+    const int ib = picked_[slot];
+    double xcm[3], vcm[3];
+    ms->xcm(xcm, ib);
+    ms->vcm(vcm, ib);
+    const int clump_template = templates ? (*templates)(ib) : 0;
+    push(sphere_list_.data() + sphere_start_[slot], sphere_list_.data() + sphere_start_[slot + 1], xcm, vcm,
+         ms->mass(ib), ms->atomtype(ib), clump_template, ms->volume(ib));
+  }
+  return ghost_forces;
 }
 
 int FixSorterNozzlebar::pack_reverse_comm(int n, int first, double *buf) {
@@ -517,6 +595,7 @@ double FixSorterNozzlebar::compute_vector(int n) {
     case 4: case 5: case 6: local = force_sum_[n - 4]; break;
     case 7: local = stiffness_; op = MPI_MAX; break;
     case 8: return static_cast<double>(split_body_steps_);
+    case 9: local = seconds_; op = MPI_MAX; break;
     default: return 0.0;
   }
   double global = 0.0;

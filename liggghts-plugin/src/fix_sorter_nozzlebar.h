@@ -12,7 +12,6 @@ FixStyle(sorter/nozzlebar,FixSorterNozzlebar)
 #ifndef LMP_FIX_SORTER_NOZZLEBAR_H
 #define LMP_FIX_SORTER_NOZZLEBAR_H
 
-#include "body_access.h"
 #include "drag_law.h"
 #include "fix.h"
 #include "jet_field.h"
@@ -22,6 +21,7 @@ FixStyle(sorter/nozzlebar,FixSorterNozzlebar)
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -46,10 +46,18 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
 
  private:
   void parse_shape(int narg, char **arg, int &iarg);
-  void apply_drag(double dt_kick);
+  struct DragShape {
+    double diameter;  // volume-equivalent [m]; 0: the body's own volume
+    sorter::drag::FrictionLaw law;
+  };
+
+  void apply_drag(double dt_kick);  // push_bodies, timed
+  void push_bodies(double dt_kick);
+  bool gather_candidates();
+  int push_candidates(double dt_kick);
   void synchronise_openings();
   void load_field();
-  const sorter::drag::Shape *shape_of(const BodyState &body, int clump_template) const;
+  const DragShape *shape_of(bool clump, int type, int clump_template) const;
   [[noreturn]] void fail(const std::string &message) const;      // collective (Error::all)
   [[noreturn]] void fail_one(const std::string &message) const;  // this rank only (Error::one)
 
@@ -62,9 +70,20 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
 
   sorter::drag::Fluid fluid_ = sorter::drag::air;
   double voidfraction_ = 1.0;
-  std::map<int, sorter::drag::Shape> shape_by_type_;      // diameter <= 0: body's own volume
-  std::map<int, sorter::drag::Shape> shape_by_template_;
-  BodyAccess bodies_;
+  std::map<int, sorter::drag::Shape> shapes_by_type_;  // as given; diameter 0: the body's own volume
+  std::map<int, sorter::drag::Shape> shapes_by_template_;
+  std::map<int, DragShape> shape_by_type_;
+  std::map<int, DragShape> shape_by_template_;
+  DragShape sphere_shape_;  // plain spheres without a shape keyword
+  class FixMultisphere *multisphere_ = nullptr;
+
+  // Per force evaluation, reused: atoms near the bar, the clumps they belong to (local body
+  // indices) with their spheres, the plain spheres, and one body's spheres and force shares.
+  std::vector<int> candidates_, picked_, plain_, slot_of_body_, sphere_start_, sphere_list_, fill_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<sorter::jet::Sphere> spheres_;
+  std::vector<sorter::jet::Vec3> offsets_, shares_;
+  std::vector<double> radii_;
 
   std::vector<double> ghost_force_;  // per local+ghost atom, 3 components, for reverse comm
 
@@ -74,6 +93,7 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   double stiffness_ = 0.0;
   int valves_open_ = 0;
   long split_body_steps_ = 0;  // force evaluations that sent sphere shares to another rank
+  double seconds_ = 0.0;       // wall-clock time spent in this fix's force evaluations
 };
 
 }  // namespace LAMMPS_NS

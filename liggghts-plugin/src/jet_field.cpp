@@ -258,13 +258,25 @@ BodySample JetBar::sample_body(const std::vector<Sphere>& spheres, const Vec3& c
       hi[d] = std::max(hi[d], c[d] + s.radius);
     }
   }
+  BodySample sample;
+  // No open valve reaches the body: still air. Then only whether it is in the field matters, and
+  // a centre of mass inside a box settles that without visiting the cubes.
+  int reach_first = 0, reach_last = -1, unused = 0;
+  valve_range(lo[0], reach_first, unused);
+  valve_range(hi[0], unused, reach_last);
+  bool blowing = false;
+  for (int v = std::max(reach_first - 1, 0); v <= std::min(reach_last + 1, placement_.valves - 1) && !blowing; ++v)
+    blowing = open[static_cast<std::size_t>(v)] != 0;
+  if (!blowing && inside_local(to_local(centre_of_mass))) {
+    sample.in_field = true;
+    return sample;
+  }
   // Cube centres of the lattice: origin + (n + 1/2) h along each local axis.
   std::array<long, 3> first{}, last{};
   for (int d = 0; d < 3; ++d) {
     first[d] = static_cast<long>(std::ceil((lo[d] - g.origin[d]) / h - 0.5));
     last[d] = static_cast<long>(std::floor((hi[d] - g.origin[d]) / h - 0.5));
   }
-  BodySample sample;
   Vec3 sum{0.0, 0.0, 0.0};
   for (long k = first[2]; k <= last[2]; ++k) {
     for (long j = first[1]; j <= last[1]; ++j) {

@@ -71,7 +71,7 @@ struct Sphere {
 /// What a body sees of the bar.
 struct BodySample {
   bool in_field = false;  // some of the body (or its centre of mass) lies inside a valve's box
-  int cells = 0;          // field cubes averaged; 0 means the field at the centre of mass was used
+  int cells = 0;          // field cubes averaged; 0: the field at the centre of mass (or no valve near: still air)
   Vec3 velocity{};        // mean fluid velocity [m/s], global frame; zero air where no valve blows
 };
 
