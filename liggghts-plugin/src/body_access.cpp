@@ -101,26 +101,33 @@ void BodyAccess::add_clumps() {
 
 void BodyAccess::add_plain_spheres() {
   Atom *atom = lmp_->atom;
-  for (int i = 0; i < atom->nlocal; ++i) {
+  const int nlocal = atom->nlocal;
+  const std::size_t first = bodies_.size();
+  std::size_t n = first;
+  bodies_.resize(first + static_cast<std::size_t>(nlocal));  // written in place: this runs every step
+  sphere_index_.reserve(sphere_index_.size() + static_cast<std::size_t>(nlocal));
+  sphere_offset_.reserve(sphere_offset_.size() + static_cast<std::size_t>(nlocal));
+  for (int i = 0; i < nlocal; ++i) {
     if (multisphere_ && multisphere_->belongs_to(i) >= 0) continue;
-    BodyState b{};
+    BodyState &b = bodies_[n++];
     b.tag = atom->tag[i];
     b.clump = false;
     b.ms_index = -1;
     b.type = atom->type[i];
     b.mask = atom->mask[i];
     b.mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double r = atom->radius ? atom->radius[i] : 0.0;
     for (int k = 0; k < 3; ++k) {
       b.x[k] = atom->x[i][k];
       b.v[k] = atom->v[i][k];
       b.omega[k] = atom->omega ? atom->omega[i][k] : 0.0;
+      b.lo[k] = b.x[k] - r;
+      b.hi[k] = b.x[k] + r;
     }
-    reset_box(b);
-    grow_box(b, atom->x[i], atom->radius ? atom->radius[i] : 0.0);
-    bodies_.push_back(b);
     sphere_index_.push_back(i);
     sphere_offset_.push_back(static_cast<int>(sphere_index_.size()));
   }
+  bodies_.resize(n);
 }
 
 int ColourClasses::parse(LAMMPS *lmp, const char *fix_style, int narg, char **arg, int iarg) {

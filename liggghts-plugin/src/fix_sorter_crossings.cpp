@@ -52,6 +52,7 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
   }
   if (filename.empty()) args.fail("expects the keyword 'file FILE'");
 
+  step_ = std::make_unique<StepCrossings>(dim_, planes_);
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
 }
 
@@ -65,15 +66,12 @@ void FixSorterCrossings::init() { bodies_.init(); }
 
 void FixSorterCrossings::post_force(int) {
   bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 
 void FixSorterCrossings::end_of_step() {
-  bodies_.update();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, dim_, planes_, update->get_cur_time(), found);
-  for (const PlaneCrossing &c : found) {
-    const BodyState &b = bodies_[c.body];
+  for (const PlaneCrossing &c : step_->complete(lmp, bodies_)) {
+    const BodyState &b = c.body;
     double row[kRowWidth];
     row[kId] = b.tag;
     row[kClump] = b.clump ? 1 : 0;

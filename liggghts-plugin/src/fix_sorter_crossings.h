@@ -40,7 +40,7 @@ class FixSorterCrossings : public Fix {
   std::vector<double> planes_;
   int flush_every_ = 1000;
   std::unique_ptr<RootCsvFile> file_;
-  StepCrossings step_;
+  std::unique_ptr<StepCrossings> step_;
   std::vector<double> rows_;  // buffered crossings of this rank, kRowWidth values each
 };
 

@@ -101,6 +101,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   global_freq = 1;
   extvector = 1;
 
+  step_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
 }
 
@@ -146,15 +147,12 @@ void FixSorterPredict::init() {
 
 void FixSorterPredict::post_force(int) {
   bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 
 void FixSorterPredict::end_of_step() {
-  bodies_.update();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, 0, {belt_end_x_}, update->get_cur_time(), found);
-  for (const PlaneCrossing &c : found)
-    if (c.direction > 0) predict(bodies_[c.body], c.t, c.x, c.v);
+  for (const PlaneCrossing &c : step_->complete(lmp, bodies_))
+    if (c.direction > 0) predict(c.body, c.t, c.x, c.v);
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 

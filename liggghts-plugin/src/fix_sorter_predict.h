@@ -62,7 +62,7 @@ class FixSorterPredict : public Fix {
 
   BodyAccess bodies_;
   ColourClasses colours_;
-  StepCrossings step_;
+  std::unique_ptr<StepCrossings> step_;
   std::unique_ptr<RootCsvFile> file_;
   std::vector<double> rows_;
   std::set<std::pair<bool, int>> targeted_;

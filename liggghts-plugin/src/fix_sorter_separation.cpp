@@ -94,6 +94,8 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
   if (!splitter) args.fail("expects the keyword 'splitter PX PY PZ NX NY NZ' (the plane between the compartments)");
   if (!catch_level) args.fail("expects the keyword 'catch_z Z' (the height at which a body has fallen into a compartment)");
 
+  planes_x_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_, bar_x_});
+  catch_ = std::make_unique<StepCrossings>(2, std::vector<double>{catch_z_});
   RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
 }
 
@@ -124,28 +126,35 @@ FixSorterSeparation::Record &FixSorterSeparation::record_of(const BodyState &b) 
   return r;
 }
 
+// Every body must have a record so that one that leaves the simulation uncaught is reported
+// lost. New bodies (fix insert, create_atoms) get tags above all existing ones, so between full
+// sweeps (at the start of each run and every 1000 steps) only tags above the largest seen are new.
+void FixSorterSeparation::register_bodies(bool all) {
+  for (const BodyState &b : bodies_.bodies()) {
+    int &max_tag = max_tag_seen_[b.clump ? 1 : 0];
+    if (!(b.mask & groupbit) || (!all && b.tag <= max_tag)) continue;
+    record_of(b);
+    if (b.tag > max_tag) max_tag = b.tag;
+  }
+}
+
 void FixSorterSeparation::setup(int) {
   bodies_.update();
-  for (const BodyState &b : bodies_.bodies())
-    if (b.mask & groupbit) record_of(b);
+  register_bodies(true);
 }
 
 void FixSorterSeparation::post_force(int) {
   bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  register_bodies(update->ntimestep % 1000 == 0);
+  const double dt = update->dt, t_end = update->get_cur_time();
+  planes_x_->detect(bodies_, groupbit, dt, t_end);
+  catch_->detect(bodies_, groupbit, dt, t_end);
 }
 
 void FixSorterSeparation::end_of_step() {
-  bodies_.update();
-  for (const BodyState &b : bodies_.bodies())
-    if (b.mask & groupbit) record_of(b);
-
-  const double t_end = update->get_cur_time();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, 0, {belt_end_x_, bar_x_}, t_end, found);
-  for (const PlaneCrossing &c : found) {
+  for (const PlaneCrossing &c : planes_x_->complete(lmp, bodies_)) {
     if (c.direction < 0) continue;
-    Record &r = record_of(bodies_[c.body]);
+    Record &r = record_of(c.body);
     if (c.plane == 0) {
       const double event[4] = {c.t, c.x[1], c.v[0], c.v[1]};
       keep_earlier(r.belt_end, event, 4);
@@ -154,11 +163,8 @@ void FixSorterSeparation::end_of_step() {
       keep_earlier(r.bar, event, 2);
     }
   }
-
-  found.clear();
-  step_.find(bodies_, groupbit, 2, {catch_z_}, t_end, found);
-  for (const PlaneCrossing &c : found) {
-    Record &r = record_of(bodies_[c.body]);
+  for (const PlaneCrossing &c : catch_->complete(lmp, bodies_)) {
+    Record &r = record_of(c.body);
     if (c.direction > 0 || r.compartment != kNone) continue;
     double side = 0.0;
     for (int k = 0; k < 3; ++k) side += (c.x[k] - splitter_point_[k]) * splitter_normal_[k];

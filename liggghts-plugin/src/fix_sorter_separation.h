@@ -17,6 +17,7 @@ FixStyle(sorter/separation,FixSorterSeparation)
 #include "step_crossings.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -47,6 +48,7 @@ class FixSorterSeparation : public Fix {
   };
 
   Record &record_of(const BodyState &b);
+  void register_bodies(bool all);
   void write();
 
   std::string filename_;
@@ -60,8 +62,10 @@ class FixSorterSeparation : public Fix {
 
   BodyAccess bodies_;
   ColourClasses colours_;
-  StepCrossings step_;
+  std::unique_ptr<StepCrossings> planes_x_;  // belt end and bar
+  std::unique_ptr<StepCrossings> catch_;     // z = catch_z
   std::unordered_map<std::int64_t, Record> records_;  // key: (clump << 32) | tag
+  int max_tag_seen_[2] = {0, 0};  // sphere, clump: newly created bodies have larger tags
 };
 
 }  // namespace LAMMPS_NS

@@ -3,10 +3,11 @@
 // passes a plane (the ground-truth record, the predictors, the separation record).
 //
 // In post_force a body's position is at t + dt and its velocity at t + dt/2 (velocity Verlet, as
-// fix nve/sphere and fix multisphere integrate), so the step started at x - dt v exactly. In
-// end_of_step the position and velocity are those at t + dt. A crossing is where the straight line
-// between the two positions meets the plane; position and velocity there are interpolated
-// linearly, with the velocity at the start of the step 2 v(t + dt/2) - v(t + dt) (exact for a
+// fix nve/sphere and fix multisphere integrate), so the step started at x - dt v exactly: the
+// crossings of the step are found there. A crossing is where the straight line between the two
+// positions meets the plane; the position there is interpolated linearly. The velocity at the end
+// of the step is known only in end_of_step, where the few bodies that crossed are looked up to
+// interpolate their velocity, with 2 v(t + dt/2) - v(t + dt) at the start of the step (exact for a
 // uniform acceleration). The error is of order |a| dt^2.
 #ifndef LMP_SORTER_STEP_CROSSINGS_H
 #define LMP_SORTER_STEP_CROSSINGS_H
@@ -18,35 +19,30 @@
 namespace LAMMPS_NS {
 
 struct PlaneCrossing {
-  int body;       // index in the BodyAccess view at end_of_step
-  int plane;      // index in the list of planes
-  int direction;  // +1 towards larger coordinate, -1 towards smaller
-  double t;       // time of the crossing
-  double x[3];    // centre of mass at the crossing (x[dim] is the plane's coordinate)
-  double v[3];    // centre-of-mass velocity at the crossing
+  BodyState body;  // the body at the end of the step (x, v as in post_force)
+  int plane;       // index in the list of planes
+  int direction;   // +1 towards larger coordinate, -1 towards smaller
+  double t;        // time of the crossing
+  double x[3];     // centre of mass at the crossing (x[dim] is the plane's coordinate)
+  double v[3];     // centre-of-mass velocity at the crossing (set by complete())
 };
 
 class StepCrossings {
  public:
-  // In post_force, after bodies.update(): remembers where each body started the step.
-  void start_step(const BodyAccess &bodies, double dt);
+  StepCrossings(int dim, std::vector<double> planes) : dim_(dim), planes_(std::move(planes)) {}
 
-  // In end_of_step, after bodies.update(): appends the crossings of the planes dim = planes[k] by
-  // the bodies whose mask has any of `groupbit`, in the step that ends at time t_end.
-  void find(const BodyAccess &bodies, int groupbit, int dim, const std::vector<double> &planes, double t_end,
-            std::vector<PlaneCrossing> &out) const;
+  // In post_force, after bodies.update(): finds the crossings, in the step that ends at t_end, of
+  // the bodies whose mask has any bit of `groupbit`.
+  void detect(const BodyAccess &bodies, int groupbit, double dt, double t_end);
+
+  // In end_of_step: the crossings found in this step, with their velocities.
+  const std::vector<PlaneCrossing> &complete(LAMMPS *lmp, const BodyAccess &bodies);
 
  private:
-  struct Start {
-    int tag;
-    bool clump;
-    double x[3];
-    double v_half[3];
-  };
-  const Start *start_of(const BodyAccess &bodies, int i) const;
-
-  double dt_ = 0.0;
-  std::vector<Start> start_;
+  int dim_;
+  std::vector<double> planes_;
+  std::vector<PlaneCrossing> found_;
+  std::vector<double> fraction_;  // where in the step each crossing happened (0 start, 1 end)
 };
 
 }  // namespace LAMMPS_NS
