@@ -5,6 +5,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_multisphere.h"
+#include "fix_property_atom.h"
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
@@ -107,8 +108,12 @@ void BodyAccess::add_plain_spheres() {
   bodies_.resize(first + static_cast<std::size_t>(nlocal));  // written in place: this runs every step
   sphere_index_.reserve(sphere_index_.size() + static_cast<std::size_t>(nlocal));
   sphere_offset_.reserve(sphere_offset_.size() + static_cast<std::size_t>(nlocal));
+  // When a clump leaves the box, fix multisphere removes the body at once and flags its other
+  // spheres for deletion: until they are deleted they belong to no body, but are not spheres.
+  const FixPropertyAtom *doomed = multisphere_ ? multisphere_->fix_delflag() : nullptr;
   for (int i = 0; i < nlocal; ++i) {
     if (multisphere_ && multisphere_->belongs_to(i) >= 0) continue;
+    if (doomed && doomed->vector_atom && doomed->vector_atom[i] != 0.0) continue;
     BodyState &b = bodies_[n++];
     b.tag = atom->tag[i];
     b.clump = false;

@@ -9,7 +9,8 @@ Reports per variant the median loop time (wall clock, LIGGGHTS' "Loop time") and
 time of the whole run (user + system, from the kernel: steadier on a loaded machine; serial runs
 only), their ratios to variant 0, and the number of crossings recorded (the work done).
 
-  liggghts-plugin/bench/records/run_bench.py --launcher build/liggghts-plugin/sorter-liggghts [--np 2]
+  liggghts-plugin/bench/records/run_bench.py --launcher build/liggghts-plugin/sorter-liggghts \
+      [--bodies spheres|clumps] [--np 2] [--steps 5000] [--repeats 3]
 """
 import argparse
 import os
@@ -32,7 +33,7 @@ def run(args, variant, repeat):
     shutil.copy(os.path.join(HERE, "in.bench"), run_dir)
     shutil.copy(BELT, run_dir)
     command = [args.launcher, "-in", "in.bench", "-log", "none", "-var", "variant", str(variant),
-               "-var", "steps", str(args.steps)]
+               "-var", "steps", str(args.steps), "-var", "clumps", "1" if args.bodies == "clumps" else "0"]
     env = dict(os.environ)
     if args.np > 1:
         command = [args.mpiexec, "-np", str(args.np), "--allow-run-as-root"] + command
@@ -58,6 +59,7 @@ def main():
     parser.add_argument("--launcher", required=True)
     parser.add_argument("--mpiexec", default="mpiexec")
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--bodies", choices=("spheres", "clumps"), default="spheres")
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--workdir", default="bench_records")
@@ -71,8 +73,8 @@ def main():
             loop, cpu, crossings[variant] = run(args, variant, repeat)
             loops[variant].append(loop)
             cpus[variant].append(cpu)
-    print("%d steps, %d rank(s), %d repeats interleaved; medians (all runs in brackets):" %
-          (args.steps, args.np, args.repeats))
+    print("%s, %d steps, %d rank(s), %d repeats interleaved; medians (all runs in brackets):" %
+          (args.bodies, args.steps, args.np, args.repeats))
     print("| variant | loop time [s] | ratio | CPU time of the run [s] | ratio | crossings recorded |")
     print("| --- | --- | --- | --- | --- | --- |")
     for variant, name in NAMES.items():

@@ -8,9 +8,14 @@ free_flight   spinning clumps under gravity: the centre of mass moves on an exac
               between the planes x = 0 and 0.03: dt = 0.03 / vx, vz2 - vz1 = -g dt,
               z2 - z1 = vz1 dt - g dt^2 / 2 (within 3e-9, the CSV's 9 decimals; the spheres'
               mean would miss by millimetres)
-belt_clumps   clumps thrown off a conveyor: every body crosses both planes once
+belt_clumps   clumps thrown off a conveyor: every body crosses both planes once; sorter/predict
+              (ideal CV) predicts each at the belt end from its recorded crossing; sorter/separation
+              has one row per clump (no sphere of a clump as a body of its own), all in accept,
+              with the mass of its template (density x volume of the union of its spheres,
+              evaluated here by the lens formula; LIGGGHTS integrates by Monte Carlo: 1 %)
 bad_input     wrong arguments stop with an error that names the style and the mistake
 With --np 2 the scene also runs on one rank, and both CSV files must hold the same rows."""
+import math
 import os
 import sys
 
@@ -94,6 +99,52 @@ def check_bad_input(args):
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/crossings", BAD_ARGUMENTS)
 
 
+def lens_volume(r1, r2, d):
+    """Volume of the intersection of two spheres of radii r1, r2 whose centres are d apart."""
+    if d >= r1 + r2:
+        return 0.0
+    return math.pi * (r1 + r2 - d) ** 2 * (d * d + 2 * d * (r1 + r2) - 3 * (r1 - r2) ** 2) / (12 * d)
+
+
+def union_volume(spheres):
+    """Union of spheres (x, y, z, r) of which only neighbours overlap, and no three at once."""
+    ball = sum(4.0 / 3.0 * math.pi * r ** 3 for *_, r in spheres)
+    overlaps = 0.0
+    for i in range(len(spheres)):
+        for j in range(i + 1, len(spheres)):
+            d = math.dist(spheres[i][:3], spheres[j][:3])
+            overlaps += lens_volume(spheres[i][3], spheres[j][3], d)
+    return ball - overlaps
+
+
+# The templates of in.belt_clumps: atom type -> spheres (x, y, z, r); density 1000.
+CLUMP_TEMPLATES = {
+    1: [(0.0, 0.0, 0.0, 0.0015), (0.002, 0.0, 0.0, 0.0015), (0.0035, 0.0015, 0.0, 0.0015)],
+    2: [(0.0, 0.0, 0.0, 0.0025), (0.003, 0.0, 0.0, 0.0012)],
+}
+
+
+def check_clump_records(run_dir, bodies):
+    separation = sr.read_csv(os.path.join(run_dir, "separation.csv"))
+    sr.check(sorted(int(r["id"]) for r in separation) == sorted(bodies) and all(r["clump"] == 1 for r in separation),
+             "separation rows %s, expected one per clump %s" %
+             ([(r["id"], r["clump"]) for r in separation], sorted(bodies)))
+    for r in separation:
+        expected = 1000.0 * union_volume(CLUMP_TEMPLATES[int(r["type"])])
+        sr.check(abs(r["mass"] / expected - 1.0) < 0.01, "clump %d: mass %.6g, the template's is %.6g" %
+                 (r["id"], r["mass"], expected))
+        sr.check(r["compartment"] == "accept", "clump %d in %s, expected accept" % (r["id"], r["compartment"]))
+    predictions = sr.read_csv(os.path.join(run_dir, "predictions.csv"))
+    sr.check(sorted(int(p["id"]) for p in predictions) == sorted(bodies), "not one prediction per clump")
+    for p in predictions:
+        end = bodies[int(p["id"])][0.0][0]
+        t_bar = end["t"] + 0.075 / end["vx"]
+        sr.check(abs(p["t_bar"] - t_bar) < 2e-9 and abs(p["t_exit"] - end["t"]) < 1e-12,
+                 "clump %d: predicted %.9f, ideal CV from its belt-end crossing %.9f" % (p["id"], p["t_bar"], t_bar))
+    print("clumps: masses within 1 %% of the templates' (%s), all in accept, one ideal-CV prediction each" %
+          ", ".join("type %d %.4g kg" % (t, 1000.0 * union_volume(s)) for t, s in CLUMP_TEMPLATES.items()))
+
+
 def main():
     parser = sr.arguments(__doc__)
     parser.add_argument("--scene", choices=sorted(SCENES) + ["bad_input"], required=True)
@@ -113,9 +164,13 @@ def main():
         check_ballistic_from_belt_end(bodies)
     if args.scene == "free_flight":
         check_parabola(bodies)
+    outputs = ("crossings.csv",)
+    if args.scene == "belt_clumps":
+        check_clump_records(run_dir, bodies)
+        outputs += ("predictions.csv", "separation.csv")
 
     if args.np > 1:
-        sr.compare_with_serial(args, run_dir, ("crossings.csv",), lambda: sr.run_scene(
+        sr.compare_with_serial(args, run_dir, outputs, lambda: sr.run_scene(
             args, scene_dir, input_name, "np1", np=1, files=files)[0])
     print("PASS")
 
