@@ -6,8 +6,9 @@ not a test).
 Runs in.bench in three variants, interleaved and repeated (the machine is shared and noisy):
   0 no sorter fix, 1 sorter/crossings, 2 crossings + ideal-CV predictions + separation record.
 Reports per variant the median loop time (wall clock, LIGGGHTS' "Loop time") and the median CPU
-time of the whole run (user + system, from the kernel: steadier on a loaded machine; serial runs
-only), their ratios to variant 0, and the number of crossings recorded (the work done).
+time of the timed steps (user + system from the kernel, less that of the same run with 0 steps:
+steadier than wall time on a loaded machine; serial runs only), their ratios to variant 0, and the
+number of crossings recorded (the work done).
 
   liggghts-plugin/bench/records/run_bench.py --launcher build/liggghts-plugin/sorter-liggghts \
       [--bodies spheres|clumps] [--np 2] [--steps 5000] [--repeats 3]
@@ -26,14 +27,14 @@ BELT = os.path.join(HERE, "..", "..", "examples", "crossings", "belt.stl")
 NAMES = {0: "no sorter fix", 1: "sorter/crossings", 2: "crossings + predict + separation"}
 
 
-def run(args, variant, repeat):
-    run_dir = os.path.join(args.workdir, "v%d_r%d" % (variant, repeat))
+def run(args, variant, repeat, steps):
+    run_dir = os.path.join(args.workdir, "v%d_r%d_s%d" % (variant, repeat, steps))
     shutil.rmtree(run_dir, ignore_errors=True)
     os.makedirs(run_dir)
     shutil.copy(os.path.join(HERE, "in.bench"), run_dir)
     shutil.copy(BELT, run_dir)
     command = [args.launcher, "-in", "in.bench", "-log", "none", "-var", "variant", str(variant),
-               "-var", "steps", str(args.steps), "-var", "clumps", "1" if args.bodies == "clumps" else "0"]
+               "-var", "steps", str(steps), "-var", "clumps", "1" if args.bodies == "clumps" else "0"]
     env = dict(os.environ)
     if args.np > 1:
         command = [args.mpiexec, "-np", str(args.np), "--allow-run-as-root"] + command
@@ -46,12 +47,12 @@ def run(args, variant, repeat):
     text = out.stdout.decode("utf-8", errors="replace")
     if out.returncode != 0:
         sys.exit("run failed (%s):\n%s" % (" ".join(command), text[-3000:]))
-    loop, steps, atoms = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)[-1]
+    loop = float(re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs", text)[-1])
     crossings = 0
-    if variant >= 1:
+    if variant >= 1 and steps > 0:
         with open(os.path.join(run_dir, "crossings.csv")) as f:
             crossings = sum(1 for _ in f) - 1
-    return float(loop), cpu, crossings
+    return loop, cpu, crossings
 
 
 def main():
@@ -70,12 +71,13 @@ def main():
     crossings = {}
     for repeat in range(args.repeats):
         for variant in NAMES:
-            loop, cpu, crossings[variant] = run(args, variant, repeat)
+            _, setup_cpu, _ = run(args, variant, repeat, 0)
+            loop, cpu, crossings[variant] = run(args, variant, repeat, args.steps)
             loops[variant].append(loop)
-            cpus[variant].append(cpu)
+            cpus[variant].append(cpu - setup_cpu)
     print("%s, %d steps, %d rank(s), %d repeats interleaved; medians (all runs in brackets):" %
           (args.bodies, args.steps, args.np, args.repeats))
-    print("| variant | loop time [s] | ratio | CPU time of the run [s] | ratio | crossings recorded |")
+    print("| variant | loop time [s] | ratio | CPU time of the steps [s] | ratio | crossings recorded |")
     print("| --- | --- | --- | --- | --- | --- |")
     for variant, name in NAMES.items():
         loop, cpu = statistics.median(loops[variant]), statistics.median(cpus[variant])
