@@ -44,18 +44,35 @@ void BodyAccess::init() {
   multisphere_ = dynamic_cast<FixMultisphere *>(lmp_->modify->find_fix_style("multisphere", 0));
 }
 
-void BodyAccess::update() {
+void BodyAccess::update(bool with_spheres) {
   bodies_.clear();
   sphere_offset_.assign(1, 0);
   sphere_index_.clear();
-  if (multisphere_) add_clumps();
-  add_plain_spheres();
+  if (multisphere_) add_clumps(with_spheres);
+  add_plain_spheres(with_spheres);
 }
 
-void BodyAccess::add_clumps() {
+void BodyAccess::add_clumps(bool with_spheres) {
   Atom *atom = lmp_->atom;
   Multisphere &ms = multisphere_->data();
   const int nbody = ms.n_body();
+  if (!with_spheres) {
+    const std::size_t first = bodies_.size();
+    bodies_.resize(first + static_cast<std::size_t>(nbody));
+    for (int ib = 0; ib < nbody; ++ib) {
+      BodyState &b = bodies_[first + static_cast<std::size_t>(ib)];
+      b.tag = ms.tag(ib);
+      b.clump = true;
+      b.ms_index = ib;
+      b.type = ms.atomtype(ib);
+      b.mask = 1;  // group "all"
+      b.mass = ms.mass(ib);
+      ms.xcm(b.x, ib);
+      ms.vcm(b.v, ib);
+      ms.omega(b.omega, ib);
+    }
+    return;
+  }
   const int nall = atom->nlocal + atom->nghost;
 
   // Bucket the spheres (owned and ghost) by local body; a body's owner sees all its spheres.
@@ -100,7 +117,7 @@ void BodyAccess::add_clumps() {
   }
 }
 
-void BodyAccess::add_plain_spheres() {
+void BodyAccess::add_plain_spheres(bool with_spheres) {
   Atom *atom = lmp_->atom;
   const int nlocal = atom->nlocal;
   const std::size_t first = bodies_.size();
@@ -129,6 +146,7 @@ void BodyAccess::add_plain_spheres() {
       b.lo[k] = b.x[k] - r;
       b.hi[k] = b.x[k] + r;
     }
+    if (!with_spheres) continue;
     sphere_index_.push_back(i);
     sphere_offset_.push_back(static_cast<int>(sphere_index_.size()));
   }

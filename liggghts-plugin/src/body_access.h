@@ -38,13 +38,16 @@ class BodyAccess {
   void init();
 
   // Rebuilds the view from the current atom and body data of this rank. Not collective.
-  void update();
+  // With with_spheres false only the centres are gathered, which is cheaper for clumps: the
+  // sphere lists and boxes stay empty, and a clump's mask holds only the group "all" bit (1).
+  void update(bool with_spheres = true);
 
   int size() const { return static_cast<int>(bodies_.size()); }
   const BodyState &operator[](int i) const { return bodies_[i]; }
   const std::vector<BodyState> &bodies() const { return bodies_; }
 
-  // Local atom indices (owned and ghost, each sphere once) of body i's spheres, [begin, end).
+  // Local atom indices (owned and ghost, each sphere once) of body i's spheres, [begin, end)
+  // (after update(true)).
   const int *spheres_begin(int i) const { return sphere_index_.data() + sphere_offset_[i]; }
   const int *spheres_end(int i) const { return sphere_index_.data() + sphere_offset_[i + 1]; }
 
@@ -52,8 +55,8 @@ class BodyAccess {
   FixMultisphere *multisphere() const { return multisphere_; }
 
  private:
-  void add_clumps();
-  void add_plain_spheres();
+  void add_clumps(bool with_spheres);
+  void add_plain_spheres(bool with_spheres);
 
   LAMMPS *lmp_;
   FixMultisphere *multisphere_ = nullptr;

@@ -65,7 +65,7 @@ int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
 void FixSorterCrossings::init() { bodies_.init(); }
 
 void FixSorterCrossings::post_force(int) {
-  bodies_.update();
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
   step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 

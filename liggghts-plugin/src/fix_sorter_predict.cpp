@@ -146,7 +146,7 @@ void FixSorterPredict::init() {
 }
 
 void FixSorterPredict::post_force(int) {
-  bodies_.update();
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
   step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 

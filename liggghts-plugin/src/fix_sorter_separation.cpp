@@ -144,7 +144,7 @@ void FixSorterSeparation::setup(int) {
 }
 
 void FixSorterSeparation::post_force(int) {
-  bodies_.update();
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
   register_bodies(update->ntimestep % 1000 == 0);
   const double dt = update->dt, t_end = update->get_cur_time();
   planes_x_->detect(bodies_, groupbit, dt, t_end);
