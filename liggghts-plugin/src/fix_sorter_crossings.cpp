@@ -62,7 +62,10 @@ FixSorterCrossings::~FixSorterCrossings() {
 
 int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
 
-void FixSorterCrossings::init() { bodies_.init(); }
+void FixSorterCrossings::init() {
+  StepCrossings::check_scene(lmp, kStyle);
+  bodies_.init();
+}
 
 void FixSorterCrossings::post_force(int) {
   bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not

@@ -132,6 +132,7 @@ double FixSorterPredict::read_linescan_speed(const std::string &path) {
 int FixSorterPredict::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixSorterPredict::init() {
+  StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
   actuator_ = nullptr;
   if (actuator_id_.empty()) return;

@@ -102,6 +102,7 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
 int FixSorterSeparation::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixSorterSeparation::init() {
+  StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
   predictors_.clear();
   for (const std::string &predict_id : predict_ids_) {

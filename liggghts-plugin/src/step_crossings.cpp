@@ -2,11 +2,21 @@
 #include "step_crossings.h"
 
 #include "atom.h"
+#include "error.h"
 #include "fix_multisphere.h"
 #include "lammps.h"
 #include "multisphere.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
+
+void StepCrossings::check_scene(LAMMPS *lmp, const char *style) {
+  if (lmp->atom->map_style == 0)
+    lmp->error->all(FLERR, (std::string("Fix ") + style +
+                            ": needs an atom map to find the bodies that crossed a plane: put "
+                            "'atom_modify map array' before the simulation box is created").c_str());
+}
 
 void StepCrossings::detect(const BodyAccess &bodies, int groupbit, double dt, double t_end) {
   found_.clear();

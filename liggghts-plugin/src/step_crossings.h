@@ -31,6 +31,10 @@ class StepCrossings {
  public:
   StepCrossings(int dim, std::vector<double> planes) : dim_(dim), planes_(std::move(planes)) {}
 
+  // For the using fix's init(): stops with an error naming `style` if the scene lacks what the
+  // crossings need (an atom map, to find the crossing bodies again at the end of the step).
+  static void check_scene(LAMMPS *lmp, const char *style);
+
   // In post_force, after bodies.update(): finds the crossings, in the step that ends at t_end, of
   // the bodies whose mask has any bit of `groupbit`.
   void detect(const BodyAccess &bodies, int groupbit, double dt, double t_end);

@@ -13,7 +13,8 @@ belt_clumps   clumps thrown off a conveyor: every body crosses both planes once;
               has one row per clump (no sphere of a clump as a body of its own), all in accept,
               with the mass of its template (density x volume of the union of its spheres,
               evaluated here by the lens formula; LIGGGHTS integrates by Monte Carlo: 1 %)
-bad_input     wrong arguments stop with an error that names the style and the mistake
+bad_input     wrong arguments, or a scene without an atom map, stop with an error that names
+              the style and the mistake
 With --np 2 the scene also runs on one rank, and both CSV files must hold the same rows."""
 import math
 import os
@@ -97,6 +98,9 @@ BAD_ARGUMENTS = (
 
 def check_bad_input(args):
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/crossings", BAD_ARGUMENTS)
+    _, screen = sr.run_scene(args, HERE, "in.no_atom_map", "no_atom_map", expect_failure=True)
+    sr.check("ERROR: Fix sorter/crossings: needs an atom map" in screen, "a scene without an atom map was not refused")
+    print("no atom map -> refused")
 
 
 def lens_volume(r1, r2, d):
