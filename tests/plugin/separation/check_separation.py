@@ -7,7 +7,9 @@ sorting    every sphere has one row with its colour (red = type 2), its mass (rh
            the compartment given by the side of the splitter plane x = 0.157 on which it fell
            through z = -0.08, and whether a valve was opened for it; the red spheres are ejected
            into the reject compartment, the blue ones land in accept; the crossing columns equal
-           the ground-truth record of sorter/crossings. With --np 2: the same files as on one rank.
+           the ground-truth record of sorter/crossings; the nozzle bar received every opening the
+           predictor scheduled (one per red sphere) and none late (thermo f_predict[2], f_jet[3],
+           f_jet[4]). With --np 2: the same files as on one rank.
 bad_input  wrong arguments stop with an error that names the style and the mistake"""
 import math
 import os
@@ -34,6 +36,24 @@ def run_sort(args, name, np):
     return run_dir
 
 
+# The example's thermo_style (LIGGGHTS shortens the names in the log's header line).
+THERMO_COLUMNS = ("step", "atoms", "f_predict[1]", "f_predict[2]", "f_jet[3]", "f_jet[4]")
+
+
+def last_thermo(run_dir):
+    """The last thermo row of the run as {column: value}."""
+    with open(os.path.join(run_dir, "log.liggghts"), errors="replace") as f:
+        lines = f.read().splitlines()
+    header = max(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "Atoms"])
+    rows = []
+    for line in lines[header + 1:]:
+        if line.startswith("Loop time"):
+            break
+        rows.append(line.split())
+    sr.check(len(rows[-1]) == len(THERMO_COLUMNS), "unexpected thermo row %s" % rows[-1])
+    return dict(zip(THERMO_COLUMNS, map(float, rows[-1])))
+
+
 def check_sort(run_dir):
     rows = sr.read_csv(os.path.join(run_dir, "separation.csv"))
     truth = sr.read_csv(os.path.join(run_dir, "crossings.csv"))
@@ -41,6 +61,11 @@ def check_sort(run_dir):
     sr.check(len(rows) == BODIES and len({r["id"] for r in rows}) == BODIES,
              "%d rows for %d spheres" % (len(rows), BODIES))
     mass = DENSITY * math.pi * DIAMETER ** 3 / 6.0
+    reds = sum(1 for r in rows if r["type"] == 2)
+    thermo = last_thermo(run_dir)
+    sr.check(thermo["f_predict[2]"] == reds and thermo["f_jet[3]"] == reds and thermo["f_jet[4]"] == 0,
+             "openings: %d red spheres, predictor scheduled %g, nozzle bar received %g, %g late" %
+             (reds, thermo["f_predict[2]"], thermo["f_jet[3]"], thermo["f_jet[4]"]))
     counts = {}
     for r in rows:
         body = int(r["id"])
@@ -60,6 +85,8 @@ def check_sort(run_dir):
             sr.check(abs(r[t] - c["t"]) < 1e-12 and abs(r[y] - c["y"]) < 1e-12,
                      what + ": %s/%s differ from sorter/crossings" % (t, y))
         counts[(red, r["compartment"])] = counts.get((red, r["compartment"]), 0) + 1
+    print("openings scheduled %d = received by the bar %d, late %d" %
+          (thermo["f_predict[2]"], thermo["f_jet[3]"], thermo["f_jet[4]"]))
     print("red in reject %d, blue in accept %d; landing x: blue up to %.4f m, red from %.4f m (splitter %.3f m)" % (
         counts.get((True, "reject"), 0), counts.get((False, "accept"), 0),
         max(r["x_catch"] for r in rows if r["type"] == 1), min(r["x_catch"] for r in rows if r["type"] == 2),
