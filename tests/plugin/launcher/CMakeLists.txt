@@ -2,7 +2,7 @@
 find_program(LIGGGHTS_EXECUTABLE liggghts DOC "Debian's liggghts, to compare the launcher with")
 
 sorter_add_catch_test(plugin_launcher_units SOURCES test_help_text.cpp test_liggghts_version.cpp
-                      LIBS sorter_liggghts_plugin LABELS "unit;plugin")
+                      test_style_registration.cpp LIBS sorter_liggghts_plugin LABELS "unit;plugin")
 
 foreach(what help options clear version)
   if(what MATCHES "help|options" AND NOT LIGGGHTS_EXECUTABLE)
