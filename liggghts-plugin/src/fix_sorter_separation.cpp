@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +41,7 @@ enum Column { kClump, kTag, kType, kMass, kBeltEnd, kBar = kBeltEnd + 4, kCompar
 
 std::int64_t key_of(bool clump, int tag) { return (static_cast<std::int64_t>(clump) << 32) | static_cast<std::uint32_t>(tag); }
 
-// The earlier of two events whose time is in column `t` of a block of `n` values (NaN: no event).
+// Keeps the earlier of two events of `n` values each whose first value is the time (NaN: none).
 void keep_earlier(double *mine, const double *other, int n) {
   if (std::isnan(other[0])) return;
   if (std::isnan(mine[0]) || other[0] < mine[0]) std::copy(other, other + n, mine);
@@ -206,6 +207,21 @@ void FixSorterSeparation::write() {
     row[kTargeted] = targeted ? 1 : 0;
     rows.insert(rows.end(), row, row + kRowWidth);
   }
+  // A predictor may have targeted a body on a rank that holds no record of it (it arrived there
+  // later than its tag): send the flag alone, the merge on rank 0 joins it to the record.
+  for (const FixSorterPredict *p : predictors_)
+    for (const auto &body : p->targeted()) {
+      if (records_.count(key_of(body.first, body.second))) continue;
+      double row[kRowWidth];
+      std::fill(row, row + kRowWidth, kNaN);
+      row[kClump] = body.first ? 1 : 0;
+      row[kTag] = body.second;
+      row[kType] = -1;  // unknown here
+      row[kCompartment] = kNone;
+      row[kPresent] = present.count(key_of(body.first, body.second)) ? 1 : 0;
+      row[kTargeted] = 1;
+      rows.insert(rows.end(), row, row + kRowWidth);
+    }
   const std::vector<double> all = gather_rows(world, rows);
 
   int error_number = 0;
@@ -217,6 +233,10 @@ void FixSorterSeparation::write() {
                                          row, row + kRowWidth);
       if (inserted.second) continue;
       double *m = inserted.first->second.data();
+      if (m[kType] < 0) {
+        m[kType] = row[kType];
+        m[kMass] = row[kMass];
+      }
       keep_earlier(m + kBeltEnd, row + kBeltEnd, 4);
       keep_earlier(m + kBar, row + kBar, 2);
       if (!std::isnan(row[kCaught]) && (std::isnan(m[kCaught]) || row[kCaught] < m[kCaught])) {
