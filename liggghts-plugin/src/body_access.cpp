@@ -5,6 +5,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_multisphere.h"
+#include "fix_property_atom.h"
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
@@ -43,18 +44,35 @@ void BodyAccess::init() {
   multisphere_ = dynamic_cast<FixMultisphere *>(lmp_->modify->find_fix_style("multisphere", 0));
 }
 
-void BodyAccess::update() {
+void BodyAccess::update(bool with_spheres) {
   bodies_.clear();
   sphere_offset_.assign(1, 0);
   sphere_index_.clear();
-  if (multisphere_) add_clumps();
-  add_plain_spheres();
+  if (multisphere_) add_clumps(with_spheres);
+  add_plain_spheres(with_spheres);
 }
 
-void BodyAccess::add_clumps() {
+void BodyAccess::add_clumps(bool with_spheres) {
   Atom *atom = lmp_->atom;
   Multisphere &ms = multisphere_->data();
   const int nbody = ms.n_body();
+  if (!with_spheres) {
+    const std::size_t first = bodies_.size();
+    bodies_.resize(first + static_cast<std::size_t>(nbody));
+    for (int ib = 0; ib < nbody; ++ib) {
+      BodyState &b = bodies_[first + static_cast<std::size_t>(ib)];
+      b.tag = ms.tag(ib);
+      b.clump = true;
+      b.ms_index = ib;
+      b.type = ms.atomtype(ib);
+      b.mask = 1;  // group "all"
+      b.mass = ms.mass(ib);
+      ms.xcm(b.x, ib);
+      ms.vcm(b.v, ib);
+      ms.omega(b.omega, ib);
+    }
+    return;
+  }
   const int nall = atom->nlocal + atom->nghost;
 
   // Bucket the spheres (owned and ghost) by local body; a body's owner sees all its spheres.
@@ -99,28 +117,40 @@ void BodyAccess::add_clumps() {
   }
 }
 
-void BodyAccess::add_plain_spheres() {
+void BodyAccess::add_plain_spheres(bool with_spheres) {
   Atom *atom = lmp_->atom;
-  for (int i = 0; i < atom->nlocal; ++i) {
+  const int nlocal = atom->nlocal;
+  const std::size_t first = bodies_.size();
+  std::size_t n = first;
+  bodies_.resize(first + static_cast<std::size_t>(nlocal));  // written in place: this runs every step
+  sphere_index_.reserve(sphere_index_.size() + static_cast<std::size_t>(nlocal));
+  sphere_offset_.reserve(sphere_offset_.size() + static_cast<std::size_t>(nlocal));
+  // When a clump leaves the box, fix multisphere removes the body at once and flags its other
+  // spheres for deletion: until they are deleted they belong to no body, but are not spheres.
+  const FixPropertyAtom *doomed = multisphere_ ? multisphere_->fix_delflag() : nullptr;
+  for (int i = 0; i < nlocal; ++i) {
     if (multisphere_ && multisphere_->belongs_to(i) >= 0) continue;
-    BodyState b{};
+    if (doomed && doomed->vector_atom && doomed->vector_atom[i] != 0.0) continue;
+    BodyState &b = bodies_[n++];
     b.tag = atom->tag[i];
     b.clump = false;
     b.ms_index = -1;
     b.type = atom->type[i];
     b.mask = atom->mask[i];
     b.mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    const double r = atom->radius ? atom->radius[i] : 0.0;
     for (int k = 0; k < 3; ++k) {
       b.x[k] = atom->x[i][k];
       b.v[k] = atom->v[i][k];
       b.omega[k] = atom->omega ? atom->omega[i][k] : 0.0;
+      b.lo[k] = b.x[k] - r;
+      b.hi[k] = b.x[k] + r;
     }
-    reset_box(b);
-    grow_box(b, atom->x[i], atom->radius ? atom->radius[i] : 0.0);
-    bodies_.push_back(b);
+    if (!with_spheres) continue;
     sphere_index_.push_back(i);
     sphere_offset_.push_back(static_cast<int>(sphere_index_.size()));
   }
+  bodies_.resize(n);
 }
 
 int ColourClasses::parse(LAMMPS *lmp, const char *fix_style, int narg, char **arg, int iarg) {

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fix_sorter_predict.h"
 
+#include "crossings_file.h"
 #include "fix_args.h"
 #include "gather_rows.h"
 #include "valve_actuator.h"
 
+#include "comm.h"
 #include "error.h"
 #include "modify.h"
 #include "update.h"
@@ -33,11 +35,17 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   FixArgs args(lmp, kStyle, narg, arg);
   int iarg = 3;
   args.require(iarg, "the model", "linescan V or idealcv");
+  std::string speed_file;
   if (args.is(iarg, "linescan")) {
     model_ = Model::LineScan;
-    linescan_speed_ = args.number(iarg + 1, "linescan (the belt-end speed v_pr of a preliminary run)");
-    if (!(linescan_speed_ > 0.0)) args.fail("linescan expects a belt-end speed v_pr > 0");
-    iarg += 2;
+    if (args.is(iarg + 1, "from")) {
+      speed_file = args.text(iarg + 2, "linescan from", "the sorter/crossings file of a preliminary run");
+      iarg += 3;
+    } else {
+      linescan_speed_ = args.number(iarg + 1, "linescan (the belt-end speed v_pr, or 'from FILE')");
+      if (!(linescan_speed_ > 0.0)) args.fail("linescan expects a belt-end speed v_pr > 0");
+      iarg += 2;
+    }
   } else if (args.is(iarg, "idealcv")) {
     model_ = Model::IdealCV;
     iarg += 1;
@@ -49,12 +57,10 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   bool nozzles_given = false;
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
-      args.require(iarg + 1, "file", "a file name");
-      filename = arg[iarg + 1];
+      filename = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
     } else if (args.is(iarg, "actuator")) {
-      args.require(iarg + 1, "actuator", "the ID of a valve fix (sorter/nozzlebar)");
-      actuator_id_ = arg[iarg + 1];
+      actuator_id_ = args.text(iarg + 1, "actuator", "the ID of a valve fix (sorter/nozzlebar)");
       iarg += 2;
     } else if (args.is(iarg, "belt_end")) {
       belt_end_x_ = args.number(iarg + 1, "belt_end");
@@ -75,9 +81,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
       nozzles_given = true;
       iarg += 4;
     } else if (args.is(iarg, "flush")) {
-      const long every = args.integer(iarg + 1, "flush");
-      if (every < 1) args.fail("flush expects a number of steps >= 1");
-      flush_every_ = static_cast<int>(every);
+      flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
@@ -90,19 +94,45 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   if (nozzles_given && !actuator_id_.empty())
     args.fail("nozzles and actuator exclude each other: with an actuator, its valves decide the nozzle");
 
+  if (!speed_file.empty()) linescan_speed_ = read_linescan_speed(speed_file);
+
   vector_flag = 1;
   size_vector = 2;
   global_freq = 1;
   extvector = 1;
 
+  step_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
 }
 
 FixSorterPredict::~FixSorterPredict() { flush(); }
 
+// v_pr = the mean belt-end velocity of all bodies in a preliminary run (DESIGN §4), read on rank 0.
+double FixSorterPredict::read_linescan_speed(const std::string &path) {
+  double speed = 0.0;
+  std::string problem;
+  if (comm->me == 0) {
+    try {
+      const BeltEndSpeed measured = mean_crossing_speed(path, belt_end_x_);
+      speed = measured.mean_vx;
+      if (!(speed > 0.0)) problem = path + ": the mean belt-end speed is " + std::to_string(speed) + ", not > 0";
+      else if (screen)
+        std::fprintf(screen, "sorter/predict %s: line-scan speed v_pr = %.9g m/s from %ld bodies in %s\n", id, speed,
+                     measured.bodies, path.c_str());
+    } catch (const CrossingsFileError &e) {
+      problem = e.what();
+    }
+  }
+  problem = broadcast_text(world, problem);
+  if (!problem.empty()) error->all(FLERR, ("Fix sorter/predict: linescan from " + problem).c_str());
+  MPI_Bcast(&speed, 1, MPI_DOUBLE, 0, world);
+  return speed;
+}
+
 int FixSorterPredict::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixSorterPredict::init() {
+  StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
   actuator_ = nullptr;
   if (actuator_id_.empty()) return;
@@ -117,16 +147,13 @@ void FixSorterPredict::init() {
 }
 
 void FixSorterPredict::post_force(int) {
-  bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
+  step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 
 void FixSorterPredict::end_of_step() {
-  bodies_.update();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, 0, {belt_end_x_}, update->get_cur_time(), found);
-  for (const PlaneCrossing &c : found)
-    if (c.direction > 0) predict(bodies_[c.body], c.t, c.x, c.v);
+  for (const PlaneCrossing &c : step_->complete(lmp, bodies_))
+    if (c.direction > 0) predict(c.body, c.t, c.x, c.v);
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 
