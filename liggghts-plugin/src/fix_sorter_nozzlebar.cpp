@@ -8,6 +8,7 @@
 #include "fix_multisphere.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <mpi.h>
@@ -38,7 +39,7 @@ constexpr int kVectorSize = 10;
 // sum g_i = 0) with J lambda = -T0, J = sum(|q|^2 I - q q^T), cancels it. Only a torque about the
 // axis of a straight rod cannot be cancelled (J is singular there); it is regularised away.
 void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &radius, const double force[3],
-                        std::vector<Vec3> &shares) {
+                        std::vector<Vec3> &shares, std::vector<Vec3> &q) {
   const std::size_t n = r.size();
   shares.assign(n, Vec3{force[0], force[1], force[2]});
   if (n == 1) return;
@@ -56,7 +57,7 @@ void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &r
   const Vec3 t0{lever[1] * force[2] - lever[2] * force[1], lever[2] * force[0] - lever[0] * force[2],
                 lever[0] * force[1] - lever[1] * force[0]};
   double j[3][3] = {{0.0}};
-  std::vector<Vec3> q(n);
+  q.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < 3; ++d) q[i][d] = r[i][d] - mean[d];
     const double qq = q[i][0] * q[i][0] + q[i][1] * q[i][1] + q[i][2] * q[i][2];
@@ -304,6 +305,7 @@ void FixSorterNozzlebar::init() {
 }
 
 void FixSorterNozzlebar::setup(int) {
+  gathered_ = false;  // atoms and bodies may have been added or removed between runs
   // The setup force drives only the first half-kick of the run.
   apply_drag(0.5 * update->dt);
 }
@@ -435,8 +437,13 @@ void FixSorterNozzlebar::push_bodies(double dt_kick) {
 // the bar's bounds? Every sphere of such a body lies within 3 bounding radii of the bounds.
 // Groups them by body: plain spheres (owned) are their own bodies, clump spheres go to the local
 // body that owns them (each sphere once: owned or first ghost). Returns false if none.
+// Atom and body indices change only when LIGGGHTS re-neighbours, and until then no atom moves
+// more than half the skin: the list, gathered with the skin added, holds until the next build.
 bool FixSorterNozzlebar::gather_candidates() {
+  if (gathered_ && neighbor->ago != 0) return !picked_.empty() || !plain_.empty();
+  gathered_ = true;
   Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
+  templates_ = ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
   double reach = 0.0;
   if (ms)
     for (int ib = 0; ib < ms->n_body(); ++ib) reach = std::max(reach, 3.0 * ms->r_bound(ib));
@@ -445,10 +452,16 @@ bool FixSorterNozzlebar::gather_candidates() {
   double **x = atom->x;
   const double *radius = atom->radius;
   candidates_.clear();
+  double max_radius = 0.0;
+  if (radius)
+    for (int i = 0; i < nall; ++i) max_radius = std::max(max_radius, radius[i]);
+  const double m = std::max(reach, max_radius) + neighbor->skin;
+  const double lo[3] = {bounds[0][0] - m, bounds[0][1] - m, bounds[0][2] - m};
+  const double hi[3] = {bounds[1][0] + m, bounds[1][1] + m, bounds[1][2] + m};
+  const double *xs = x[0];  // atom positions are one contiguous block
   for (int i = 0; i < nall; ++i) {
-    const double m = std::max(reach, radius ? radius[i] : 0.0);
-    if (x[i][0] + m >= bounds[0][0] && x[i][0] - m <= bounds[1][0] && x[i][1] + m >= bounds[0][1] &&
-        x[i][1] - m <= bounds[1][1] && x[i][2] + m >= bounds[0][2] && x[i][2] - m <= bounds[1][2])
+    const double *p = xs + 3 * i;
+    if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] && p[2] >= lo[2] && p[2] <= hi[2])
       candidates_.push_back(i);
   }
   picked_.clear();
@@ -485,7 +498,6 @@ bool FixSorterNozzlebar::gather_candidates() {
 // Pushes the gathered bodies that lie in the field; returns 1 if a share went to a ghost sphere.
 int FixSorterNozzlebar::push_candidates(double dt_kick) {
   Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
-  ScalarContainer<int> *templates = ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
   const auto &bounds = bar_->bounds();
   const int nlocal = atom->nlocal;
   double **x = atom->x;
@@ -493,15 +505,13 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
   double **f = atom->f;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   int ghost_forces = 0;
 
   const auto push = [&](const int *first, const int *last, const double *xcm, const double *vcm, double mass,
                         int type, int clump_template, double clump_volume) {
     Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     int common_mask = ~0;
-    spheres_.clear();
-    offsets_.clear();
-    radii_.clear();
     for (const int *s = first; s != last; ++s) {
       const int i = *s;
       const double r = radius ? radius[i] : 0.0;
@@ -510,16 +520,27 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
         lo[d] = std::min(lo[d], x[i][d] - r);
         hi[d] = std::max(hi[d], x[i][d] + r);
       }
-      spheres_.push_back({{x[i][0], x[i][1], x[i][2]}, r});
-      double delta[3] = {x[i][0] - xcm[0], x[i][1] - xcm[1], x[i][2] - xcm[2]};
-      domain->minimum_image(delta);
-      offsets_.push_back({delta[0], delta[1], delta[2]});
-      radii_.push_back(r);
     }
     if (!(common_mask & groupbit)) return;
     for (int d = 0; d < 3; ++d)
       if (hi[d] < bounds[0][d] || lo[d] > bounds[1][d]) return;
-    const sorter::jet::BodySample sample = bar_->sample_body(spheres_, {xcm[0], xcm[1], xcm[2]}, open_);
+    offsets_.clear();
+    radii_.clear();
+    for (const int *s = first; s != last; ++s) {
+      const int i = *s;
+      double delta[3] = {x[i][0] - xcm[0], x[i][1] - xcm[1], x[i][2] - xcm[2]};
+      if (periodic) domain->minimum_image(delta);
+      offsets_.push_back({delta[0], delta[1], delta[2]});
+      radii_.push_back(radius ? radius[i] : 0.0);
+    }
+    sorter::jet::BodySample sample;
+    if (valves_open_ == 0 && bar_->inside({xcm[0], xcm[1], xcm[2]})) {
+      sample.in_field = true;  // all valves closed: still air, no cubes to visit
+    } else {
+      spheres_.clear();
+      for (const int *s = first; s != last; ++s) spheres_.push_back({{x[*s][0], x[*s][1], x[*s][2]}, radius ? radius[*s] : 0.0});
+      sample = bar_->sample_body(spheres_, {xcm[0], xcm[1], xcm[2]}, open_);
+    }
     if (!sample.in_field) return;
 
     const DragShape *shape = shape_of(clump_template >= 0, type, clump_template);
@@ -532,8 +553,14 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     }
     double diameter = shape->diameter;
     if (!(diameter > 0.0)) {
-      const double volume = clump_template >= 0 ? clump_volume : 4.0 / 3.0 * pi * radii_[0] * radii_[0] * radii_[0];
-      diameter = std::cbrt(6.0 * volume / pi);
+      if (clump_template < 0) {
+        diameter = 2.0 * radii_[0];
+      } else {
+        // All bodies of a template share its (Monte-Carlo) volume.
+        auto &known = volume_diameter_[clump_template];
+        if (!(known.first == clump_volume)) known = {clump_volume, std::cbrt(6.0 * clump_volume / pi)};
+        diameter = known.second;
+      }
     }
     const double slip[3] = {sample.velocity[0] - vcm[0], sample.velocity[1] - vcm[1], sample.velocity[2] - vcm[2]};
     const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
@@ -544,7 +571,7 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     stiffness_ = std::max(stiffness_, beta * update->dt / mass);
     for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
 
-    torque_free_shares(offsets_, radii_, drag, shares_);
+    torque_free_shares(offsets_, radii_, drag, shares_, centred_);
     std::size_t k = 0;
     for (const int *s = first; s != last; ++s, ++k) {
       const int i = *s;
@@ -563,7 +590,7 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     double xcm[3], vcm[3];
     ms->xcm(xcm, ib);
     ms->vcm(vcm, ib);
-    const int clump_template = templates ? (*templates)(ib) : 0;
+    const int clump_template = templates_ ? (*templates_)(ib) : 0;
     push(sphere_list_.data() + sphere_start_[slot], sphere_list_.data() + sphere_start_[slot + 1], xcm, vcm,
          ms->mass(ib), ms->atomtype(ib), clump_template, ms->volume(ib));
   }

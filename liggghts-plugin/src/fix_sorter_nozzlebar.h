@@ -26,6 +26,9 @@ FixStyle(sorter/nozzlebar,FixSorterNozzlebar)
 
 namespace LAMMPS_NS {
 
+template <typename T>
+class ScalarContainer;
+
 class FixSorterNozzlebar : public Fix, public ValveActuator {
  public:
   FixSorterNozzlebar(class LAMMPS *, int, char **);
@@ -82,8 +85,11 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   std::vector<int> candidates_, picked_, plain_, slot_of_body_, sphere_start_, sphere_list_, fill_;
   std::vector<std::pair<int, int>> pairs_;
   std::vector<sorter::jet::Sphere> spheres_;
-  std::vector<sorter::jet::Vec3> offsets_, shares_;
+  std::vector<sorter::jet::Vec3> offsets_, shares_, centred_;
   std::vector<double> radii_;
+  bool gathered_ = false;  // the lists above hold until LIGGGHTS re-neighbours
+  ScalarContainer<int> *templates_ = nullptr;         // fix multisphere's per-body template index
+  std::map<int, std::pair<double, double>> volume_diameter_;  // template -> (volume, diameter)
 
   std::vector<double> ghost_force_;  // per local+ghost atom, 3 components, for reverse comm
 

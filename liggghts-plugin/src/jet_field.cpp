@@ -247,8 +247,8 @@ BodySample JetBar::sample_body(const std::vector<Sphere>& spheres, const Vec3& c
                                const std::vector<unsigned char>& open) const {
   const auto& g = geometry_;
   const double h = g.spacing;
-  std::vector<std::array<double, 4>> local;  // sphere centre (local) and radius
-  local.reserve(spheres.size());
+  auto& local = scratch_;  // sphere centre (local) and radius
+  local.clear();
   Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (const auto& s : spheres) {
     const Vec3 c = to_local(s.centre);

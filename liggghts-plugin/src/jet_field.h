@@ -102,7 +102,7 @@ class JetBar {
   /// centres lie inside at least one of its spheres and inside the field. The cube lattice is
   /// valve 0's, continued along the bar (it is every valve's own lattice when the pitch is a
   /// multiple of the spacing). A body too small to contain a cube centre takes the field at
-  /// its centre of mass.
+  /// its centre of mass. Not reentrant (uses a scratch buffer of the bar).
   BodySample sample_body(const std::vector<Sphere>& spheres, const Vec3& centre_of_mass,
                          const std::vector<unsigned char>& open) const;
 
@@ -119,6 +119,7 @@ class JetBar {
   std::array<Vec3, 2> bounds_{};
   JetField field_;
   bool has_field_ = false;
+  mutable std::vector<std::array<double, 4>> scratch_;  // sample_body's spheres in the local frame
 };
 
 }  // namespace sorter::jet

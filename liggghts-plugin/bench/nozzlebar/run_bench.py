@@ -26,15 +26,16 @@ import jet_fields  # noqa: E402
 NAMES = {0: "no nozzle bar", 1: "bar, all valves closed", 2: "bar, all 16 valves open"}
 
 
-def write_belt(path):
+def write_plate(path, x0, x1):
+    """A horizontal rectangle x0..x1 by the belt width at z = 0, as ASCII STL."""
     with open(path, "w") as f:
-        f.write("solid belt\n")
-        for tri in (((-0.15, -0.09, 0), (0, -0.09, 0), (0, 0.09, 0)), ((-0.15, -0.09, 0), (0, 0.09, 0), (-0.15, 0.09, 0))):
+        f.write("solid plate\n")
+        for tri in (((x0, -0.09, 0), (x1, -0.09, 0), (x1, 0.09, 0)), ((x0, -0.09, 0), (x1, 0.09, 0), (x0, 0.09, 0))):
             f.write(" facet normal 0 0 1\n  outer loop\n")
             for v in tri:
                 f.write("   vertex %g %g %g\n" % v)
             f.write("  endloop\n endfacet\n")
-        f.write("endsolid belt\n")
+        f.write("endsolid plate\n")
 
 
 def run(args, work, variant, repeat):
@@ -43,10 +44,11 @@ def run(args, work, variant, repeat):
     os.makedirs(run_dir)
     for name in ("in.bench",):
         shutil.copy(os.path.join(HERE, name), run_dir)
-    for name in ("belt.stl", "bar.jet", "all_open.txt"):
+    for name in ("belt.stl", "tray.stl", "bar.jet", "all_open.txt"):
         shutil.copy(os.path.join(work, name), run_dir)
     schedule = "schedule all_open.txt" if variant == 2 else ""
     command = ["nice", args.launcher, "-in", "in.bench", "-log", "log.liggghts", "-var", "variant", str(variant),
+               "-var", "rate", str(args.rate), "-var", "bed", str(args.bed),
                "-var", "prep_steps", str(args.prep_steps), "-var", "timed_steps", str(args.timed_steps),
                "-var", "field", "bar.jet", "-var", "schedule", schedule]
     out = subprocess.run(command, cwd=run_dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=3600)
@@ -71,11 +73,15 @@ def main():
     parser.add_argument("--prep-steps", type=int, default=20000, help="steps to build the stream (0.2 s)")
     parser.add_argument("--timed-steps", type=int, default=5000, help="timed steps (50 ms)")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--rate", type=float, default=700.0,
+                        help="bodies per second onto the belt (700: the paper's 1840 peppercorns in about 2.6 s)")
+    parser.add_argument("--bed", type=int, default=1500, help="bodies resting upstream (the rest of the batch)")
     args = parser.parse_args()
     args.launcher = os.path.abspath(args.launcher)
     work = os.path.abspath(args.workdir)
     os.makedirs(work, exist_ok=True)
-    write_belt(os.path.join(work, "belt.stl"))
+    write_plate(os.path.join(work, "belt.stl"), -0.15, 0.0)
+    write_plate(os.path.join(work, "tray.stl"), -0.35, -0.18)
     jet_fields.round_jet(os.path.join(work, "bar.jet"))
     t_open = args.prep_steps * 1e-5
     with open(os.path.join(work, "all_open.txt"), "w") as f:
