@@ -3,14 +3,12 @@
 
 #include "fix_args.h"
 #include "gather_rows.h"
+#include "root_csv_file.h"
 
-#include "comm.h"
-#include "error.h"
 #include "update.h"
 
-#include <cstring>
-#include <map>
-#include <utility>
+#include <memory>
+#include <string>
 
 namespace LAMMPS_NS {
 
@@ -28,6 +26,7 @@ enum Column { kId, kClump, kType, kColour, kPlane, kDirection, kT, kX, kY, kZ, k
 FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
     : Fix(lammps, narg, arg), bodies_(lammps) {
   FixArgs args(lmp, kStyle, narg, arg);
+  std::string filename;
   int iarg = 3;
   args.require(iarg, "dimension", "x, y or z");
   if (args.is(iarg, "x")) dim_ = 0;
@@ -40,13 +39,10 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
 
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
-      args.require(iarg + 1, "file", "a file name");
-      filename_ = arg[iarg + 1];
+      filename = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
     } else if (args.is(iarg, "flush")) {
-      const long every = args.integer(iarg + 1, "flush");
-      if (every < 1) args.fail("flush expects a number of steps >= 1");
-      flush_every_ = static_cast<int>(every);
+      flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
@@ -54,19 +50,13 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
       args.unknown_keyword(iarg);
     }
   }
-  if (filename_.empty()) args.fail("expects the keyword 'file FILE'");
+  if (filename.empty()) args.fail("expects the keyword 'file FILE'");
 
-  if (comm->me == 0) {
-    file_ = std::fopen(filename_.c_str(), "w");
-    if (!file_) error->one(FLERR, (std::string("Fix sorter/crossings: cannot open ") + filename_ + " for writing").c_str());
-    std::fprintf(file_, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz\n");
-    std::fflush(file_);
-  }
+  file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
 }
 
 FixSorterCrossings::~FixSorterCrossings() {
   flush();  // collective: every rank deletes its fixes (unfix, clear, end of input)
-  if (file_) std::fclose(file_);
 }
 
 int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
@@ -74,71 +64,30 @@ int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
 void FixSorterCrossings::init() { bodies_.init(); }
 
 void FixSorterCrossings::post_force(int) {
-  // Positions are at t + dt here and velocities at t + dt/2, so the Verlet step started at
-  // x - dt v exactly (for fix nve/sphere and fix multisphere alike).
   bodies_.update();
-  const double dt = update->dt;
-  step_start_.resize(bodies_.size());
-  for (int i = 0; i < bodies_.size(); ++i) {
-    const BodyState &b = bodies_[i];
-    StepStart &s = step_start_[i];
-    s.tag = b.tag;
-    s.clump = b.clump;
-    for (int k = 0; k < 3; ++k) {
-      s.x[k] = b.x[k] - dt * b.v[k];
-      s.v_half[k] = b.v[k];
-    }
-  }
+  step_.start_step(bodies_, update->dt);
 }
 
 void FixSorterCrossings::end_of_step() {
   bodies_.update();
-  const double dt = update->dt;
-  const double t1 = update->get_cur_time();
-
-  // Bodies keep their order between post_force and end_of_step (no exchange in between); look
-  // up by tag only if that ever fails.
-  std::map<std::pair<bool, int>, int> by_tag;
-  auto start_of = [&](int i) -> const StepStart * {
-    const BodyState &b = bodies_[i];
-    if (i < static_cast<int>(step_start_.size()) && step_start_[i].tag == b.tag && step_start_[i].clump == b.clump)
-      return &step_start_[i];
-    if (by_tag.empty())
-      for (int j = 0; j < static_cast<int>(step_start_.size()); ++j) by_tag[{step_start_[j].clump, step_start_[j].tag}] = j;
-    const auto it = by_tag.find({b.clump, b.tag});
-    return it == by_tag.end() ? nullptr : &step_start_[it->second];
-  };
-
-  for (int i = 0; i < bodies_.size(); ++i) {
-    const BodyState &b = bodies_[i];
-    if (!(b.mask & groupbit)) continue;
-    const StepStart *s = start_of(i);
-    if (!s) continue;  // inserted during this step
-    for (int p = 0; p < static_cast<int>(planes_.size()); ++p) {
-      const double before = s->x[dim_] - planes_[p];
-      const double after = b.x[dim_] - planes_[p];
-      if ((before < 0.0) == (after < 0.0)) continue;
-      // Linear in the step (error of order |a| dt^2); the velocity at the step's start follows
-      // from the mid-step and end velocities for a uniform acceleration within the step.
-      const double f = before / (before - after);
-      double row[kRowWidth];
-      row[kId] = b.tag;
-      row[kClump] = b.clump ? 1 : 0;
-      row[kType] = b.type;
-      row[kColour] = colours_.colour_class(b.type);
-      row[kPlane] = p;
-      row[kDirection] = after >= 0.0 ? 1 : -1;
-      row[kT] = t1 - (1.0 - f) * dt;
-      for (int k = 0; k < 3; ++k) {
-        const double v0 = 2.0 * s->v_half[k] - b.v[k];
-        row[kX + k] = s->x[k] + f * (b.x[k] - s->x[k]);
-        row[kVx + k] = v0 + f * (b.v[k] - v0);
-      }
-      row[kX + dim_] = planes_[p];
-      rows_.insert(rows_.end(), row, row + kRowWidth);
+  std::vector<PlaneCrossing> found;
+  step_.find(bodies_, groupbit, dim_, planes_, update->get_cur_time(), found);
+  for (const PlaneCrossing &c : found) {
+    const BodyState &b = bodies_[c.body];
+    double row[kRowWidth];
+    row[kId] = b.tag;
+    row[kClump] = b.clump ? 1 : 0;
+    row[kType] = b.type;
+    row[kColour] = colours_.colour_class(b.type);
+    row[kPlane] = c.plane;
+    row[kDirection] = c.direction;
+    row[kT] = c.t;
+    for (int k = 0; k < 3; ++k) {
+      row[kX + k] = c.x[k];
+      row[kVx + k] = c.v[k];
     }
+    rows_.insert(rows_.end(), row, row + kRowWidth);
   }
-
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 
@@ -147,16 +96,17 @@ void FixSorterCrossings::post_run() { flush(); }
 void FixSorterCrossings::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  if (comm->me != 0 || all.empty()) return;
+  FILE *out = file_->stream();
+  if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kT, kClump, kId, kPlane});
   static const char dims[] = "xyz";
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(file_, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
+    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
                  row[kClump], row[kType], row[kColour], dims[dim_], planes_[static_cast<std::size_t>(row[kPlane])],
                  row[kDirection], row[kT], row[kX], row[kY], row[kZ], row[kVx], row[kVy], row[kVz]);
   }
-  std::fflush(file_);
+  std::fflush(out);
 }
 
 }  // namespace LAMMPS_NS

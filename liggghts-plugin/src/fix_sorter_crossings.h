@@ -13,9 +13,10 @@ FixStyle(sorter/crossings,FixSorterCrossings)
 
 #include "body_access.h"
 #include "fix.h"
+#include "root_csv_file.h"
+#include "step_crossings.h"
 
-#include <cstdio>
-#include <string>
+#include <memory>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -31,23 +32,15 @@ class FixSorterCrossings : public Fix {
   void post_run() override;
 
  private:
-  struct StepStart {  // a body in post_force: its position at the start of the step, mid-step velocity
-    int tag;
-    bool clump;
-    double x[3];
-    double v_half[3];
-  };
-
   void flush();
 
   BodyAccess bodies_;
   ColourClasses colours_;
   int dim_ = 0;
   std::vector<double> planes_;
-  std::string filename_;
   int flush_every_ = 1000;
-  FILE *file_ = nullptr;
-  std::vector<StepStart> step_start_;
+  std::unique_ptr<RootCsvFile> file_;
+  StepCrossings step_;
   std::vector<double> rows_;  // buffered crossings of this rank, kRowWidth values each
 };
 
