@@ -5,6 +5,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_args.h"
 #include "fix_multisphere.h"
 #include "modify.h"
 #include "multisphere.h"
@@ -14,7 +15,6 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -102,97 +102,69 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
   std::vector<sorter::jet::Opening> static_openings;
   std::vector<std::string> schedule_files;
 
-  const auto need = [&](int iarg, int count) {
-    if (iarg + count >= narg)
-      fail(std::string("keyword '") + arg[iarg] + "' needs " + std::to_string(count) + " value(s)");
-  };
-  const auto number = [&](const char *keyword, const char *text) {
-    char *end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text, &end);
-    if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
-      fail(std::string("keyword '") + keyword + "' expects a finite number, got '" + text + "'");
-    return value;
-  };
-  const auto integer = [&](const char *keyword, const char *text) {
-    char *end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno != 0 || value < -1000000 || value > 1000000)
-      fail(std::string("keyword '") + keyword + "' expects an integer, got '" + text + "'");
-    return static_cast<int>(value);
-  };
-  const auto unit_vector = [&](const char *keyword, char **values) {
-    Vec3 v{number(keyword, values[0]), number(keyword, values[1]), number(keyword, values[2])};
+  const FixArgs args(lmp, "sorter/nozzlebar", narg, arg);
+  const auto vector3 = [&](int i, const char *what) {
+    Vec3 v{args.number(i, what), args.number(i + 1, what), args.number(i + 2, what)};
     const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(norm > 0.0)) fail(std::string("keyword '") + keyword + "' needs a non-zero vector");
+    if (!(norm > 0.0)) args.fail((std::string(what) + " expects a non-zero vector").c_str());
     for (double &c : v) c /= norm;
     return v;
   };
 
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (key == "field") {
-      need(iarg, 1);
-      field_path_ = arg[iarg + 1];
-      iarg += 2;
-    } else if (key == "origin") {
-      need(iarg, 3);
-      for (int d = 0; d < 3; ++d) placement.origin[d] = number("origin", arg[iarg + 1 + d]);
+  int i = 3;
+  while (i < narg) {
+    if (args.is(i, "field")) {
+      field_path_ = args.text(i + 1, "field", "a jet field file");
+      i += 2;
+    } else if (args.is(i, "origin")) {
+      for (int d = 0; d < 3; ++d) placement.origin[d] = args.number(i + 1 + d, "origin");
       have_origin = true;
-      iarg += 4;
-    } else if (key == "direction") {
-      need(iarg, 3);
-      placement.direction = unit_vector("direction", arg + iarg + 1);
+      i += 4;
+    } else if (args.is(i, "direction")) {
+      placement.direction = vector3(i + 1, "direction");
       have_direction = true;
-      iarg += 4;
-    } else if (key == "axis") {
-      need(iarg, 3);
-      placement.axis = unit_vector("axis", arg + iarg + 1);
-      iarg += 4;
-    } else if (key == "pitch") {
-      need(iarg, 1);
-      placement.pitch = number("pitch", arg[iarg + 1]);
-      if (!(placement.pitch > 0.0)) fail("keyword 'pitch' expects a positive distance [m]");
-      iarg += 2;
-    } else if (key == "valves") {
-      need(iarg, 1);
-      placement.valves = integer("valves", arg[iarg + 1]);
-      if (placement.valves < 1) fail("keyword 'valves' expects at least 1 valve");
-      iarg += 2;
-    } else if (key == "overlap") {
-      need(iarg, 1);
-      const std::string mode = arg[iarg + 1];
+      i += 4;
+    } else if (args.is(i, "axis")) {
+      placement.axis = vector3(i + 1, "axis");
+      i += 4;
+    } else if (args.is(i, "pitch")) {
+      placement.pitch = args.number(i + 1, "pitch");
+      if (!(placement.pitch > 0.0)) args.fail("pitch expects a positive distance");
+      i += 2;
+    } else if (args.is(i, "valves")) {
+      const long valves = args.integer(i + 1, "valves");
+      if (valves < 1 || valves > 100000) args.fail("valves expects a number of valves from 1 to 100000");
+      placement.valves = static_cast<int>(valves);
+      i += 2;
+    } else if (args.is(i, "overlap")) {
+      const std::string mode = args.text(i + 1, "overlap", "'sum' or 'largest'");
       if (mode == "sum") placement.overlap = sorter::jet::Overlap::sum;
       else if (mode == "largest") placement.overlap = sorter::jet::Overlap::largest;
-      else fail("keyword 'overlap' expects 'sum' or 'largest', got '" + mode + "'");
-      iarg += 2;
-    } else if (key == "fluid") {
-      need(iarg, 2);
-      fluid_.density = number("fluid", arg[iarg + 1]);
-      fluid_.viscosity = number("fluid", arg[iarg + 2]);
+      else args.fail(("overlap expects 'sum' or 'largest', got '" + mode + "'").c_str());
+      i += 2;
+    } else if (args.is(i, "fluid")) {
+      fluid_.density = args.number(i + 1, "fluid");
+      fluid_.viscosity = args.number(i + 2, "fluid");
       if (!(fluid_.density > 0.0) || !(fluid_.viscosity > 0.0))
-        fail("keyword 'fluid' expects a positive density [kg/m3] and viscosity [kg/(m s)]");
-      iarg += 3;
-    } else if (key == "voidfraction") {
-      need(iarg, 1);
-      voidfraction_ = number("voidfraction", arg[iarg + 1]);
-      if (!(voidfraction_ > 0.0 && voidfraction_ <= 1.0)) fail("keyword 'voidfraction' expects a value in (0, 1]");
-      iarg += 2;
-    } else if (key == "shape") {
-      parse_shape(narg, arg, iarg);
-    } else if (key == "open") {
-      need(iarg, 3);
-      static_openings.push_back({integer("open", arg[iarg + 1]), number("open", arg[iarg + 2]), number("open", arg[iarg + 3])});
-      iarg += 4;
-    } else if (key == "schedule") {
-      need(iarg, 1);
-      schedule_files.emplace_back(arg[iarg + 1]);
-      iarg += 2;
+        args.fail("fluid expects a positive density and a positive viscosity");
+      i += 3;
+    } else if (args.is(i, "voidfraction")) {
+      voidfraction_ = args.number(i + 1, "voidfraction");
+      if (!(voidfraction_ > 0.0 && voidfraction_ <= 1.0)) args.fail("voidfraction expects a value in (0, 1]");
+      i += 2;
+    } else if (args.is(i, "shape")) {
+      parse_shape(args, i);
+      i += 6;
+    } else if (args.is(i, "open")) {
+      const long valve = args.integer(i + 1, "open");
+      if (valve < 0 || valve > 100000) args.fail(("open: valve " + std::to_string(valve) + " does not exist").c_str());
+      static_openings.push_back({static_cast<int>(valve), args.number(i + 2, "open"), args.number(i + 3, "open")});
+      i += 4;
+    } else if (args.is(i, "schedule")) {
+      schedule_files.push_back(args.text(i + 1, "schedule", "a file of openings 'valve t_open t_close'"));
+      i += 2;
     } else {
-      fail("unknown keyword '" + key + "' (expected field, origin, direction, axis, pitch, valves, overlap, fluid, "
-           "voidfraction, shape, open or schedule)");
+      args.unknown_keyword(i);
     }
   }
   if (field_path_.empty()) fail("keyword 'field FILE' is required");
@@ -251,36 +223,26 @@ void FixSorterNozzlebar::fail_one(const std::string &message) const {
 }
 
 // shape type T d phi phi_perp | shape template K d phi phi_perp; d = 'volume' takes the body's own.
-void FixSorterNozzlebar::parse_shape(int narg, char **arg, int &iarg) {
-  if (iarg + 5 >= narg) fail("keyword 'shape' expects 'type T d phi phi_perp' or 'template K d phi phi_perp'");
-  const std::string kind = arg[iarg + 1];
+void FixSorterNozzlebar::parse_shape(const FixArgs &args, int i) {
+  const std::string kind = args.text(i + 1, "shape", "'type T d phi phi_perp' or 'template K d phi phi_perp'");
   if (kind != "type" && kind != "template")
-    fail("keyword 'shape' expects 'type' or 'template' first, got '" + kind + "'");
-  char *end = nullptr;
-  const long number = std::strtol(arg[iarg + 2], &end, 10);
-  if (end == arg[iarg + 2] || *end != '\0' || number < 1) fail("shape " + kind + ": expected a positive integer, got '" + std::string(arg[iarg + 2]) + "'");
-  if (kind == "type" && number > atom->ntypes)
-    fail("shape type " + std::to_string(number) + ": atom types are 1.." + std::to_string(atom->ntypes));
-  const auto value = [&](int k, const char *what) {
-    char *stop = nullptr;
-    const double v = std::strtod(arg[iarg + k], &stop);
-    if (stop == arg[iarg + k] || *stop != '\0' || !std::isfinite(v))
-      fail("shape " + kind + " " + std::to_string(number) + ": expected " + what + ", got '" + arg[iarg + k] + "'");
-    return v;
-  };
+    args.fail(("shape expects 'type' or 'template' first, got '" + kind + "'").c_str());
+  const std::string what = "shape " + kind;
+  const long number = args.integer(i + 2, what.c_str());
+  if (number < 1 || (kind == "type" && number > atom->ntypes))
+    args.fail((what + " " + std::to_string(number) + ": expected " +
+               (kind == "type" ? "an atom type 1.." + std::to_string(atom->ntypes) : std::string("a template >= 1")))
+                  .c_str());
+  const std::string where = what + " " + std::to_string(number);
+  const bool own_volume = args.is(i + 3, "volume");
   Shape shape{};
-  if (std::strcmp(arg[iarg + 3], "volume") == 0) {
-    shape.diameter = 1.0;  // validated as a placeholder, replaced by the body's own diameter
-  } else {
-    shape.diameter = value(3, "the volume-equivalent diameter [m] or 'volume'");
-  }
-  shape.sphericity = value(4, "the sphericity");
-  shape.crosswise_sphericity = value(5, "the crosswise sphericity");
+  shape.diameter = own_volume ? 1.0 : args.number(i + 3, (where + ": the diameter").c_str());  // 1: a placeholder
+  shape.sphericity = args.number(i + 4, (where + ": the sphericity").c_str());
+  shape.crosswise_sphericity = args.number(i + 5, (where + ": the crosswise sphericity").c_str());
   const std::string problem = sorter::drag::validate(shape);
-  if (!problem.empty()) fail("shape " + kind + " " + std::to_string(number) + ": " + problem);
-  if (std::strcmp(arg[iarg + 3], "volume") == 0) shape.diameter = 0.0;
+  if (!problem.empty()) args.fail((where + ": " + problem).c_str());
+  if (own_volume) shape.diameter = 0.0;
   (kind == "type" ? shapes_by_type_ : shapes_by_template_)[static_cast<int>(number)] = shape;
-  iarg += 6;
 }
 
 int FixSorterNozzlebar::setmask() { return FixConst::POST_FORCE; }
@@ -320,7 +282,7 @@ int FixSorterNozzlebar::valve_count() const { return bar_->valves(); }
 
 int FixSorterNozzlebar::valve_at(double y) const {
   const auto &p = bar_->placement();
-  if (std::abs(p.axis[1]) < 1e-12) fail("valve_at(y) needs a bar with a component along y");
+  if (std::abs(p.axis[1]) < 1e-12) fail_one("valve_at(y) needs a bar with a component along y");
   const double along = (y - p.origin[1]) / p.axis[1];
   const double index = std::floor(along / p.pitch);
   return static_cast<int>(std::min<double>(std::max(index, 0.0), p.valves - 1));
@@ -356,18 +318,17 @@ void FixSorterNozzlebar::synchronise_openings() {
     MPI_Allgatherv(send.data(), 3 * mine, MPI_DOUBLE, recv.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
     for (int k = 0; k < total; ++k)
       all.push_back({static_cast<int>(recv[3 * k]), recv[3 * k + 1], recv[3 * k + 2]});
-    std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
-      return std::tie(a.valve, a.open, a.close) < std::tie(b.valve, b.open, b.close);
-    });
-    all.erase(std::unique(all.begin(), all.end(),
-                          [](const auto &a, const auto &b) {
-                            return a.valve == b.valve && a.open == b.open && a.close == b.close;
-                          }),
-              all.end());
   } else {
     if (pending_.empty()) return;
     all.swap(pending_);
   }
+  // The same opening from several ranks (or twice from one decider) is one opening.
+  std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
+    return std::tie(a.valve, a.open, a.close) < std::tie(b.valve, b.open, b.close);
+  });
+  all.erase(std::unique(all.begin(), all.end(),
+                        [](const auto &a, const auto &b) { return a.valve == b.valve && a.open == b.open && a.close == b.close; }),
+            all.end());
   pending_.clear();
   // An opening is late if a force evaluation inside it has already passed.
   const double now = last_force_time_ + 0.5 * update->dt;

@@ -48,7 +48,7 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   void schedule_opening(int valve, double t_open, double t_close) override;
 
  private:
-  void parse_shape(int narg, char **arg, int &iarg);
+  void parse_shape(const class FixArgs &args, int i);
   struct DragShape {
     double diameter;  // volume-equivalent [m]; 0: the body's own volume
     sorter::drag::FrictionLaw law;

@@ -6,8 +6,9 @@ Runs in.bench in three variants, interleaved and repeated (the machine is shared
   0 the scene without the nozzle bar, 1 with the bar and all valves closed, 2 with all 16 open
 during the timed segment. Each run first builds the particle stream (identical in all variants
 up to the still-air drag inside the bar's box), then times `timed_steps` steps. Reports, per
-variant, the median loop time of the timed segment, its ratio to variant 0, and the time the fix
-itself measured inside its force evaluations (MPI_Wtime) as a share of the loop time.
+variant, the shortest wall-clock loop time of the timed segment and the least CPU time of the whole
+run over the repeats, their ratios to variant 0, and the time the fix itself measured inside its
+force evaluations (MPI_Wtime) as a share of the timed loop.
 
   liggghts-plugin/bench/nozzlebar/run_bench.py --launcher build/liggghts-plugin/sorter-liggghts
 """
@@ -51,13 +52,18 @@ def run(args, work, variant, repeat):
                "-var", "rate", str(args.rate), "-var", "bed", str(args.bed),
                "-var", "prep_steps", str(args.prep_steps), "-var", "timed_steps", str(args.timed_steps),
                "-var", "field", "bar.jet", "-var", "schedule", schedule]
-    out = subprocess.run(command, cwd=run_dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=3600)
-    text = out.stdout.decode("utf-8", errors="replace")
-    if out.returncode != 0:
+    with open(os.path.join(run_dir, "screen.txt"), "wb") as screen:
+        process = subprocess.Popen(command, cwd=run_dir, stdout=screen, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(process.pid, 0)
+    with open(os.path.join(run_dir, "screen.txt"), "rb") as screen:
+        text = screen.read().decode("utf-8", errors="replace")
+    if status != 0:
         sys.exit("run failed (%s):\n%s" % (" ".join(command), text[-3000:]))
     loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
     loop, steps, atoms = loops[-1]
-    result = {"loop": float(loop), "atoms": int(atoms)}
+    # CPU time of the whole run (building the stream and the timed segment): unlike wall-clock
+    # time it does not grow when other jobs take the cores.
+    result = {"loop": float(loop), "atoms": int(atoms), "cpu": usage.ru_utime + usage.ru_stime}
     if variant > 0:
         before = float(re.search(r"JET_SECONDS_BEFORE ([0-9.eE+-]+)", text).group(1))
         after = float(re.search(r"JET_SECONDS_AFTER ([0-9.eE+-]+)", text).group(1))
@@ -94,17 +100,22 @@ def main():
         for variant in NAMES:
             r = run(args, work, variant, repeat)
             results[variant].append(r)
-            print("repeat %d variant %d: loop %.3f s, %d atoms%s" % (
-                repeat, variant, r["loop"], r["atoms"],
+            print("repeat %d variant %d: loop %.3f s, run CPU %.2f s, %d atoms%s" % (
+                repeat, variant, r["loop"], r["cpu"], r["atoms"],
                 ", fix %.4f s, %d bodies in the field" % (r["fix"], r["in_field"]) if variant else ""))
             sys.stdout.flush()
-    base = statistics.median(r["loop"] for r in results[0])
-    print("\n| variant | atoms | loop time [s] (median of %d) | ratio to no bar | fix's own time / loop time |" % args.repeats)
-    print("| --- | --- | --- | --- | --- |")
+    base_loop = min(r["loop"] for r in results[0])
+    base_cpu = min(r["cpu"] for r in results[0])
+    print("\nrate %g bodies/s, bed %d, %d + %d steps, %d repeats (minimum over repeats)" % (
+        args.rate, args.bed, args.prep_steps, args.timed_steps, args.repeats))
+    print("| variant | atoms | timed loop [s] | ratio | whole-run CPU [s] | ratio | fix's own time / timed loop |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for variant, name in NAMES.items():
-        loop = statistics.median(r["loop"] for r in results[variant])
-        own = "-" if variant == 0 else "%.2f %%" % (100 * statistics.median(r["fix"] / r["loop"] for r in results[variant]))
-        print("| %s | %d | %.3f | %.4f | %s |" % (name, results[variant][0]["atoms"], loop, loop / base, own))
+        loop = min(r["loop"] for r in results[variant])
+        cpu = min(r["cpu"] for r in results[variant])
+        own = "-" if variant == 0 else "%.2f %%" % (100 * min(r["fix"] / r["loop"] for r in results[variant]))
+        print("| %s | %d | %.3f | %.3f | %.2f | %.3f | %s |" % (name, results[variant][0]["atoms"], loop, loop / base_loop,
+                                                               cpu, cpu / base_cpu, own))
 
 
 if __name__ == "__main__":

@@ -10,8 +10,6 @@ bad_input: wrong keywords and files give clear errors naming the keyword or file
 """
 import math
 import os
-import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -158,8 +156,11 @@ def valve_timing(args):
     d, rho, speed, dt, steps, zmax = 0.002, 100.0, 30.0, 1e-5, 800, 0.1
     t1, t2 = 0.002, 0.005
     field = uniform_field(args, "valve_timing", speed, zmax)
-    run_dir, _ = sr.run_scene(args, HERE, "in.sphere", "valve_timing", files=(field,),
-                              variables=dict(dt=dt, steps=steps, d=d, rho=rho, t1=t1, t2=t2, zmax=zmax))
+    run_dir, screen = sr.run_scene(args, HERE, "in.sphere", "valve_timing", files=(field,),
+                                   variables=dict(dt=dt, steps=steps, d=d, rho=rho, t1=t1, t2=t2, zmax=zmax))
+    # The field's data is read when the valve first opens, not before.
+    sr.check("loaded jet field uniform.jet for 1 valves at t = 0.002 s" in screen,
+             "the field was not loaded at the opening (t1):\n" + screen[-1500:])
     trace = read_trace(os.path.join(run_dir, "trace.txt"))
     t, vz = trace[:, 0], trace[:, 2]
     n = np.rint(t / dt).astype(int)
@@ -220,43 +221,37 @@ def parallel(args):
 
 
 def bad_input(args):
-    good = "field %s origin 0.075 -0.09 -0.02 direction 0 0 1" % "round_jet.jet"
+    good = "field round_jet.jet origin 0.075 -0.09 -0.02 direction 0 0 1"
     files = bar_scene_inputs(args)
     bad = os.path.join(staged(args, "bad"), "bad.jet")
     with open(bad, "w") as f:
         f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 2 2 2\ncells 1\n0 0 0 1 nan 3\n")
     cases = [
-        ("unknown keyword", good + " colour red", "unknown keyword 'colour'"),
-        ("no field", "origin 0 0 0 direction 0 0 1", "keyword 'field FILE' is required"),
-        ("missing file", "field none.jet origin 0 0 0 direction 0 0 1", "none.jet: cannot open the jet field file"),
-        ("bad number", good + " pitch 1cm", "keyword 'pitch' expects a finite number, got '1cm'"),
-        ("oblique jet", "field round_jet.jet origin 0 0 0 direction 0 1 1", "perpendicular to the bar axis"),
-        ("valve out of range", good + " open 16 0.0 0.01", "open 16: valve 16 does not exist (valves 0 to 15)"),
-        ("bad shape", good + " shape type 1 0.004 1.3 1.0", "shape type 1: the sphericity must lie in (0, 1]"),
-        ("NaN in field", "field bad.jet origin 0 0 0 direction 0 0 1 open 0 0 1",
+        (good + " colour red", "unknown keyword 'colour'"),
+        ("origin 0 0 0 direction 0 0 1", "keyword 'field FILE' is required"),
+        ("field none.jet origin 0 0 0 direction 0 0 1", "none.jet: cannot open the jet field file"),
+        (good + " pitch 1cm", "pitch expects a number, got '1cm'"),
+        ("field round_jet.jet origin 0 0 0 direction 0 1 1", "the jet direction must be perpendicular to the bar axis"),
+        (good + " open 16 0.0 0.01", "open 16: valve 16 does not exist (valves 0 to 15)"),
+        (good + " shape type 1 0.004 1.3 1.0", "shape type 1: the sphericity must lie in (0, 1]"),
+        (good + " shape type 2 0.004 0.9 1.0", "shape type 2: expected an atom type 1..1"),
+        (good + " overlap max", "overlap expects 'sum' or 'largest', got 'max'"),
+        # The data lines are read at the first opening: the error comes then, with file and line.
+        ("field bad.jet origin 0 0 0 direction 0 0 1 open 0 0 1",
          "bad.jet:6: expected a velocity component [m/s] (a finite number), found 'nan'"),
     ]
-    for label, fix_args, expected in cases:
-        out = run_failing(args, "bad_" + label.replace(" ", "_"), files + (bad,), fix_args)
-        sr.check(expected in out, "%s: expected the message '%s', got:\n%s" % (label, expected, out[-1500:]))
-        sr.check("Fix sorter/nozzlebar" in out, "%s: the message does not name the fix" % label)
-        print("%-20s -> %s" % (label, expected))
-
-
-def run_failing(args, name, files, jet_args):
-    """Runs in.bad, which must fail; returns its output. Debian's LIGGGHTS 3.8 sometimes prints a
-    second, garbled copy of an error raised during a run's setup while it shuts down, so the output
-    is decoded leniently (scene_runner decodes strictly)."""
-    run_dir = os.path.join(args.workdir, name)
-    shutil.rmtree(run_dir, ignore_errors=True)
-    os.makedirs(run_dir)
-    for path in ("in.bad",) + tuple(files):
-        shutil.copy(os.path.join(HERE, path), run_dir)
-    result = subprocess.run(["nice", args.launcher, "-in", "in.bad", "-log", "log.liggghts", "-var", "jet_args", jet_args],
-                            cwd=run_dir, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
-    out = result.stdout.decode("utf-8", errors="replace")
-    sr.check(result.returncode != 0, "%s: the run succeeded, expected an error:\n%s" % (name, out[-1500:]))
-    return out
+    sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad,))
+    # No valve opens: the bad data lines are never read (a scene without jets loads no field).
+    _, screen = sr.run_scene(args, HERE, "in.bad", "bad_never_opened", files=(bad,),
+                             variables=dict(arguments="field bad.jet origin 0 0 0 direction 0 0 1"))
+    sr.check("loaded jet field" not in screen, "the field was loaded although no valve opens")
+    print("no opening: the run ends normally and the field's data lines are never read")
+    # The fix-order trap: defined after fix multisphere, its forces would miss half a kick.
+    _, screen = sr.run_scene(args, HERE, "in.order", "bad_order", files=files, expect_failure=True)
+    errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
+    sr.check(len(errors) == 1 and "define it before fix multisphere (bodies)" in errors[0],
+             "fix order: expected the error, got %s" % errors)
+    print("defined after fix multisphere -> %s" % errors[0])
 
 
 def main():

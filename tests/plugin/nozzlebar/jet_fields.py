@@ -49,3 +49,10 @@ def round_jet(path, exit_speed=440.0, exit_radius=0.0008, outlets=4, outlet_pitc
         return (0.0, 0.0, us)
     write_field(path, spacing, origin, size, velocity, "four Gaussian round jets, %g m/s at the outlets" % exit_speed,
                 keep=lambda u: abs(u[2]) >= trim)
+
+
+if __name__ == "__main__":
+    import sys
+    if len(sys.argv) != 2:
+        sys.exit("usage: jet_fields.py OUTPUT.jet   (writes the four-round-jet stand-in of one valve)")
+    round_jet(sys.argv[1])
