@@ -101,6 +101,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   global_freq = 1;
   extvector = 1;
 
+  step_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
 }
 
@@ -131,6 +132,7 @@ double FixSorterPredict::read_linescan_speed(const std::string &path) {
 int FixSorterPredict::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixSorterPredict::init() {
+  StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
   actuator_ = nullptr;
   if (actuator_id_.empty()) return;
@@ -145,16 +147,13 @@ void FixSorterPredict::init() {
 }
 
 void FixSorterPredict::post_force(int) {
-  bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
+  step_->detect(bodies_, groupbit, update->dt, update->get_cur_time());
 }
 
 void FixSorterPredict::end_of_step() {
-  bodies_.update();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, 0, {belt_end_x_}, update->get_cur_time(), found);
-  for (const PlaneCrossing &c : found)
-    if (c.direction > 0) predict(bodies_[c.body], c.t, c.x, c.v);
+  for (const PlaneCrossing &c : step_->complete(lmp, bodies_))
+    if (c.direction > 0) predict(c.body, c.t, c.x, c.v);
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 

@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +41,7 @@ enum Column { kClump, kTag, kType, kMass, kBeltEnd, kBar = kBeltEnd + 4, kCompar
 
 std::int64_t key_of(bool clump, int tag) { return (static_cast<std::int64_t>(clump) << 32) | static_cast<std::uint32_t>(tag); }
 
-// The earlier of two events whose time is in column `t` of a block of `n` values (NaN: no event).
+// Keeps the earlier of two events of `n` values each whose first value is the time (NaN: none).
 void keep_earlier(double *mine, const double *other, int n) {
   if (std::isnan(other[0])) return;
   if (std::isnan(mine[0]) || other[0] < mine[0]) std::copy(other, other + n, mine);
@@ -94,12 +95,15 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
   if (!splitter) args.fail("expects the keyword 'splitter PX PY PZ NX NY NZ' (the plane between the compartments)");
   if (!catch_level) args.fail("expects the keyword 'catch_z Z' (the height at which a body has fallen into a compartment)");
 
+  planes_x_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_, bar_x_});
+  catch_ = std::make_unique<StepCrossings>(2, std::vector<double>{catch_z_});
   RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
 }
 
 int FixSorterSeparation::setmask() { return POST_FORCE | END_OF_STEP; }
 
 void FixSorterSeparation::init() {
+  StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
   predictors_.clear();
   for (const std::string &predict_id : predict_ids_) {
@@ -124,28 +128,35 @@ FixSorterSeparation::Record &FixSorterSeparation::record_of(const BodyState &b) 
   return r;
 }
 
+// Every body must have a record so that one that leaves the simulation uncaught is reported
+// lost. New bodies (fix insert, create_atoms) get tags above all existing ones, so between full
+// sweeps (at the start of each run and every 1000 steps) only tags above the largest seen are new.
+void FixSorterSeparation::register_bodies(bool all) {
+  for (const BodyState &b : bodies_.bodies()) {
+    int &max_tag = max_tag_seen_[b.clump ? 1 : 0];
+    if (!(b.mask & groupbit) || (!all && b.tag <= max_tag)) continue;
+    record_of(b);
+    if (b.tag > max_tag) max_tag = b.tag;
+  }
+}
+
 void FixSorterSeparation::setup(int) {
   bodies_.update();
-  for (const BodyState &b : bodies_.bodies())
-    if (b.mask & groupbit) record_of(b);
+  register_bodies(true);
 }
 
 void FixSorterSeparation::post_force(int) {
-  bodies_.update();
-  step_.start_step(bodies_, update->dt);
+  bodies_.update(igroup != 0);  // a clump's group needs its spheres; group all does not
+  register_bodies(update->ntimestep % 1000 == 0);
+  const double dt = update->dt, t_end = update->get_cur_time();
+  planes_x_->detect(bodies_, groupbit, dt, t_end);
+  catch_->detect(bodies_, groupbit, dt, t_end);
 }
 
 void FixSorterSeparation::end_of_step() {
-  bodies_.update();
-  for (const BodyState &b : bodies_.bodies())
-    if (b.mask & groupbit) record_of(b);
-
-  const double t_end = update->get_cur_time();
-  std::vector<PlaneCrossing> found;
-  step_.find(bodies_, groupbit, 0, {belt_end_x_, bar_x_}, t_end, found);
-  for (const PlaneCrossing &c : found) {
+  for (const PlaneCrossing &c : planes_x_->complete(lmp, bodies_)) {
     if (c.direction < 0) continue;
-    Record &r = record_of(bodies_[c.body]);
+    Record &r = record_of(c.body);
     if (c.plane == 0) {
       const double event[4] = {c.t, c.x[1], c.v[0], c.v[1]};
       keep_earlier(r.belt_end, event, 4);
@@ -154,11 +165,8 @@ void FixSorterSeparation::end_of_step() {
       keep_earlier(r.bar, event, 2);
     }
   }
-
-  found.clear();
-  step_.find(bodies_, groupbit, 2, {catch_z_}, t_end, found);
-  for (const PlaneCrossing &c : found) {
-    Record &r = record_of(bodies_[c.body]);
+  for (const PlaneCrossing &c : catch_->complete(lmp, bodies_)) {
+    Record &r = record_of(c.body);
     if (c.direction > 0 || r.compartment != kNone) continue;
     double side = 0.0;
     for (int k = 0; k < 3; ++k) side += (c.x[k] - splitter_point_[k]) * splitter_normal_[k];
@@ -199,6 +207,21 @@ void FixSorterSeparation::write() {
     row[kTargeted] = targeted ? 1 : 0;
     rows.insert(rows.end(), row, row + kRowWidth);
   }
+  // A predictor may have targeted a body on a rank that holds no record of it (it arrived there
+  // later than its tag): send the flag alone, the merge on rank 0 joins it to the record.
+  for (const FixSorterPredict *p : predictors_)
+    for (const auto &body : p->targeted()) {
+      if (records_.count(key_of(body.first, body.second))) continue;
+      double row[kRowWidth];
+      std::fill(row, row + kRowWidth, kNaN);
+      row[kClump] = body.first ? 1 : 0;
+      row[kTag] = body.second;
+      row[kType] = -1;  // unknown here
+      row[kCompartment] = kNone;
+      row[kPresent] = present.count(key_of(body.first, body.second)) ? 1 : 0;
+      row[kTargeted] = 1;
+      rows.insert(rows.end(), row, row + kRowWidth);
+    }
   const std::vector<double> all = gather_rows(world, rows);
 
   int error_number = 0;
@@ -210,6 +233,10 @@ void FixSorterSeparation::write() {
                                          row, row + kRowWidth);
       if (inserted.second) continue;
       double *m = inserted.first->second.data();
+      if (m[kType] < 0) {
+        m[kType] = row[kType];
+        m[kMass] = row[kMass];
+      }
       keep_earlier(m + kBeltEnd, row + kBeltEnd, 4);
       keep_earlier(m + kBar, row + kBar, 2);
       if (!std::isnan(row[kCaught]) && (std::isnan(m[kCaught]) || row[kCaught] < m[kCaught])) {
