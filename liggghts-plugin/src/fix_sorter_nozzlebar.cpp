@@ -5,15 +5,16 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_args.h"
 #include "fix_multisphere.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include <mpi.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -38,7 +39,7 @@ constexpr int kVectorSize = 10;
 // sum g_i = 0) with J lambda = -T0, J = sum(|q|^2 I - q q^T), cancels it. Only a torque about the
 // axis of a straight rod cannot be cancelled (J is singular there); it is regularised away.
 void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &radius, const double force[3],
-                        std::vector<Vec3> &shares) {
+                        std::vector<Vec3> &shares, std::vector<Vec3> &q) {
   const std::size_t n = r.size();
   shares.assign(n, Vec3{force[0], force[1], force[2]});
   if (n == 1) return;
@@ -56,7 +57,7 @@ void torque_free_shares(const std::vector<Vec3> &r, const std::vector<double> &r
   const Vec3 t0{lever[1] * force[2] - lever[2] * force[1], lever[2] * force[0] - lever[0] * force[2],
                 lever[0] * force[1] - lever[1] * force[0]};
   double j[3][3] = {{0.0}};
-  std::vector<Vec3> q(n);
+  q.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < 3; ++d) q[i][d] = r[i][d] - mean[d];
     const double qq = q[i][0] * q[i][0] + q[i][1] * q[i][1] + q[i][2] * q[i][2];
@@ -101,97 +102,69 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
   std::vector<sorter::jet::Opening> static_openings;
   std::vector<std::string> schedule_files;
 
-  const auto need = [&](int iarg, int count) {
-    if (iarg + count >= narg)
-      fail(std::string("keyword '") + arg[iarg] + "' needs " + std::to_string(count) + " value(s)");
-  };
-  const auto number = [&](const char *keyword, const char *text) {
-    char *end = nullptr;
-    errno = 0;
-    const double value = std::strtod(text, &end);
-    if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
-      fail(std::string("keyword '") + keyword + "' expects a finite number, got '" + text + "'");
-    return value;
-  };
-  const auto integer = [&](const char *keyword, const char *text) {
-    char *end = nullptr;
-    errno = 0;
-    const long value = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno != 0 || value < -1000000 || value > 1000000)
-      fail(std::string("keyword '") + keyword + "' expects an integer, got '" + text + "'");
-    return static_cast<int>(value);
-  };
-  const auto unit_vector = [&](const char *keyword, char **values) {
-    Vec3 v{number(keyword, values[0]), number(keyword, values[1]), number(keyword, values[2])};
+  const FixArgs args(lmp, "sorter/nozzlebar", narg, arg);
+  const auto vector3 = [&](int i, const char *what) {
+    Vec3 v{args.number(i, what), args.number(i + 1, what), args.number(i + 2, what)};
     const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (!(norm > 0.0)) fail(std::string("keyword '") + keyword + "' needs a non-zero vector");
+    if (!(norm > 0.0)) args.fail((std::string(what) + " expects a non-zero vector").c_str());
     for (double &c : v) c /= norm;
     return v;
   };
 
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (key == "field") {
-      need(iarg, 1);
-      field_path_ = arg[iarg + 1];
-      iarg += 2;
-    } else if (key == "origin") {
-      need(iarg, 3);
-      for (int d = 0; d < 3; ++d) placement.origin[d] = number("origin", arg[iarg + 1 + d]);
+  int i = 3;
+  while (i < narg) {
+    if (args.is(i, "field")) {
+      field_path_ = args.text(i + 1, "field", "a jet field file");
+      i += 2;
+    } else if (args.is(i, "origin")) {
+      for (int d = 0; d < 3; ++d) placement.origin[d] = args.number(i + 1 + d, "origin");
       have_origin = true;
-      iarg += 4;
-    } else if (key == "direction") {
-      need(iarg, 3);
-      placement.direction = unit_vector("direction", arg + iarg + 1);
+      i += 4;
+    } else if (args.is(i, "direction")) {
+      placement.direction = vector3(i + 1, "direction");
       have_direction = true;
-      iarg += 4;
-    } else if (key == "axis") {
-      need(iarg, 3);
-      placement.axis = unit_vector("axis", arg + iarg + 1);
-      iarg += 4;
-    } else if (key == "pitch") {
-      need(iarg, 1);
-      placement.pitch = number("pitch", arg[iarg + 1]);
-      if (!(placement.pitch > 0.0)) fail("keyword 'pitch' expects a positive distance [m]");
-      iarg += 2;
-    } else if (key == "valves") {
-      need(iarg, 1);
-      placement.valves = integer("valves", arg[iarg + 1]);
-      if (placement.valves < 1) fail("keyword 'valves' expects at least 1 valve");
-      iarg += 2;
-    } else if (key == "overlap") {
-      need(iarg, 1);
-      const std::string mode = arg[iarg + 1];
+      i += 4;
+    } else if (args.is(i, "axis")) {
+      placement.axis = vector3(i + 1, "axis");
+      i += 4;
+    } else if (args.is(i, "pitch")) {
+      placement.pitch = args.number(i + 1, "pitch");
+      if (!(placement.pitch > 0.0)) args.fail("pitch expects a positive distance");
+      i += 2;
+    } else if (args.is(i, "valves")) {
+      const long valves = args.integer(i + 1, "valves");
+      if (valves < 1 || valves > 100000) args.fail("valves expects a number of valves from 1 to 100000");
+      placement.valves = static_cast<int>(valves);
+      i += 2;
+    } else if (args.is(i, "overlap")) {
+      const std::string mode = args.text(i + 1, "overlap", "'sum' or 'largest'");
       if (mode == "sum") placement.overlap = sorter::jet::Overlap::sum;
       else if (mode == "largest") placement.overlap = sorter::jet::Overlap::largest;
-      else fail("keyword 'overlap' expects 'sum' or 'largest', got '" + mode + "'");
-      iarg += 2;
-    } else if (key == "fluid") {
-      need(iarg, 2);
-      fluid_.density = number("fluid", arg[iarg + 1]);
-      fluid_.viscosity = number("fluid", arg[iarg + 2]);
+      else args.fail(("overlap expects 'sum' or 'largest', got '" + mode + "'").c_str());
+      i += 2;
+    } else if (args.is(i, "fluid")) {
+      fluid_.density = args.number(i + 1, "fluid");
+      fluid_.viscosity = args.number(i + 2, "fluid");
       if (!(fluid_.density > 0.0) || !(fluid_.viscosity > 0.0))
-        fail("keyword 'fluid' expects a positive density [kg/m3] and viscosity [kg/(m s)]");
-      iarg += 3;
-    } else if (key == "voidfraction") {
-      need(iarg, 1);
-      voidfraction_ = number("voidfraction", arg[iarg + 1]);
-      if (!(voidfraction_ > 0.0 && voidfraction_ <= 1.0)) fail("keyword 'voidfraction' expects a value in (0, 1]");
-      iarg += 2;
-    } else if (key == "shape") {
-      parse_shape(narg, arg, iarg);
-    } else if (key == "open") {
-      need(iarg, 3);
-      static_openings.push_back({integer("open", arg[iarg + 1]), number("open", arg[iarg + 2]), number("open", arg[iarg + 3])});
-      iarg += 4;
-    } else if (key == "schedule") {
-      need(iarg, 1);
-      schedule_files.emplace_back(arg[iarg + 1]);
-      iarg += 2;
+        args.fail("fluid expects a positive density and a positive viscosity");
+      i += 3;
+    } else if (args.is(i, "voidfraction")) {
+      voidfraction_ = args.number(i + 1, "voidfraction");
+      if (!(voidfraction_ > 0.0 && voidfraction_ <= 1.0)) args.fail("voidfraction expects a value in (0, 1]");
+      i += 2;
+    } else if (args.is(i, "shape")) {
+      parse_shape(args, i);
+      i += 6;
+    } else if (args.is(i, "open")) {
+      const long valve = args.integer(i + 1, "open");
+      if (valve < 0 || valve > 100000) args.fail(("open: valve " + std::to_string(valve) + " does not exist").c_str());
+      static_openings.push_back({static_cast<int>(valve), args.number(i + 2, "open"), args.number(i + 3, "open")});
+      i += 4;
+    } else if (args.is(i, "schedule")) {
+      schedule_files.push_back(args.text(i + 1, "schedule", "a file of openings 'valve t_open t_close'"));
+      i += 2;
     } else {
-      fail("unknown keyword '" + key + "' (expected field, origin, direction, axis, pitch, valves, overlap, fluid, "
-           "voidfraction, shape, open or schedule)");
+      args.unknown_keyword(i);
     }
   }
   if (field_path_.empty()) fail("keyword 'field FILE' is required");
@@ -250,36 +223,26 @@ void FixSorterNozzlebar::fail_one(const std::string &message) const {
 }
 
 // shape type T d phi phi_perp | shape template K d phi phi_perp; d = 'volume' takes the body's own.
-void FixSorterNozzlebar::parse_shape(int narg, char **arg, int &iarg) {
-  if (iarg + 5 >= narg) fail("keyword 'shape' expects 'type T d phi phi_perp' or 'template K d phi phi_perp'");
-  const std::string kind = arg[iarg + 1];
+void FixSorterNozzlebar::parse_shape(const FixArgs &args, int i) {
+  const std::string kind = args.text(i + 1, "shape", "'type T d phi phi_perp' or 'template K d phi phi_perp'");
   if (kind != "type" && kind != "template")
-    fail("keyword 'shape' expects 'type' or 'template' first, got '" + kind + "'");
-  char *end = nullptr;
-  const long number = std::strtol(arg[iarg + 2], &end, 10);
-  if (end == arg[iarg + 2] || *end != '\0' || number < 1) fail("shape " + kind + ": expected a positive integer, got '" + std::string(arg[iarg + 2]) + "'");
-  if (kind == "type" && number > atom->ntypes)
-    fail("shape type " + std::to_string(number) + ": atom types are 1.." + std::to_string(atom->ntypes));
-  const auto value = [&](int k, const char *what) {
-    char *stop = nullptr;
-    const double v = std::strtod(arg[iarg + k], &stop);
-    if (stop == arg[iarg + k] || *stop != '\0' || !std::isfinite(v))
-      fail("shape " + kind + " " + std::to_string(number) + ": expected " + what + ", got '" + arg[iarg + k] + "'");
-    return v;
-  };
+    args.fail(("shape expects 'type' or 'template' first, got '" + kind + "'").c_str());
+  const std::string what = "shape " + kind;
+  const long number = args.integer(i + 2, what.c_str());
+  if (number < 1 || (kind == "type" && number > atom->ntypes))
+    args.fail((what + " " + std::to_string(number) + ": expected " +
+               (kind == "type" ? "an atom type 1.." + std::to_string(atom->ntypes) : std::string("a template >= 1")))
+                  .c_str());
+  const std::string where = what + " " + std::to_string(number);
+  const bool own_volume = args.is(i + 3, "volume");
   Shape shape{};
-  if (std::strcmp(arg[iarg + 3], "volume") == 0) {
-    shape.diameter = 1.0;  // validated as a placeholder, replaced by the body's own diameter
-  } else {
-    shape.diameter = value(3, "the volume-equivalent diameter [m] or 'volume'");
-  }
-  shape.sphericity = value(4, "the sphericity");
-  shape.crosswise_sphericity = value(5, "the crosswise sphericity");
+  shape.diameter = own_volume ? 1.0 : args.number(i + 3, (where + ": the diameter").c_str());  // 1: a placeholder
+  shape.sphericity = args.number(i + 4, (where + ": the sphericity").c_str());
+  shape.crosswise_sphericity = args.number(i + 5, (where + ": the crosswise sphericity").c_str());
   const std::string problem = sorter::drag::validate(shape);
-  if (!problem.empty()) fail("shape " + kind + " " + std::to_string(number) + ": " + problem);
-  if (std::strcmp(arg[iarg + 3], "volume") == 0) shape.diameter = 0.0;
+  if (!problem.empty()) args.fail((where + ": " + problem).c_str());
+  if (own_volume) shape.diameter = 0.0;
   (kind == "type" ? shapes_by_type_ : shapes_by_template_)[static_cast<int>(number)] = shape;
-  iarg += 6;
 }
 
 int FixSorterNozzlebar::setmask() { return FixConst::POST_FORCE; }
@@ -304,6 +267,7 @@ void FixSorterNozzlebar::init() {
 }
 
 void FixSorterNozzlebar::setup(int) {
+  gathered_ = false;  // atoms and bodies may have been added or removed between runs
   // The setup force drives only the first half-kick of the run.
   apply_drag(0.5 * update->dt);
 }
@@ -318,7 +282,7 @@ int FixSorterNozzlebar::valve_count() const { return bar_->valves(); }
 
 int FixSorterNozzlebar::valve_at(double y) const {
   const auto &p = bar_->placement();
-  if (std::abs(p.axis[1]) < 1e-12) fail("valve_at(y) needs a bar with a component along y");
+  if (std::abs(p.axis[1]) < 1e-12) fail_one("valve_at(y) needs a bar with a component along y");
   const double along = (y - p.origin[1]) / p.axis[1];
   const double index = std::floor(along / p.pitch);
   return static_cast<int>(std::min<double>(std::max(index, 0.0), p.valves - 1));
@@ -354,18 +318,17 @@ void FixSorterNozzlebar::synchronise_openings() {
     MPI_Allgatherv(send.data(), 3 * mine, MPI_DOUBLE, recv.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
     for (int k = 0; k < total; ++k)
       all.push_back({static_cast<int>(recv[3 * k]), recv[3 * k + 1], recv[3 * k + 2]});
-    std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
-      return std::tie(a.valve, a.open, a.close) < std::tie(b.valve, b.open, b.close);
-    });
-    all.erase(std::unique(all.begin(), all.end(),
-                          [](const auto &a, const auto &b) {
-                            return a.valve == b.valve && a.open == b.open && a.close == b.close;
-                          }),
-              all.end());
   } else {
     if (pending_.empty()) return;
     all.swap(pending_);
   }
+  // The same opening from several ranks (or twice from one decider) is one opening.
+  std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
+    return std::tie(a.valve, a.open, a.close) < std::tie(b.valve, b.open, b.close);
+  });
+  all.erase(std::unique(all.begin(), all.end(),
+                        [](const auto &a, const auto &b) { return a.valve == b.valve && a.open == b.open && a.close == b.close; }),
+            all.end());
   pending_.clear();
   // An opening is late if a force evaluation inside it has already passed.
   const double now = last_force_time_ + 0.5 * update->dt;
@@ -435,8 +398,13 @@ void FixSorterNozzlebar::push_bodies(double dt_kick) {
 // the bar's bounds? Every sphere of such a body lies within 3 bounding radii of the bounds.
 // Groups them by body: plain spheres (owned) are their own bodies, clump spheres go to the local
 // body that owns them (each sphere once: owned or first ghost). Returns false if none.
+// Atom and body indices change only when LIGGGHTS re-neighbours, and until then no atom moves
+// more than half the skin: the list, gathered with the skin added, holds until the next build.
 bool FixSorterNozzlebar::gather_candidates() {
+  if (gathered_ && neighbor->ago != 0) return !picked_.empty() || !plain_.empty();
+  gathered_ = true;
   Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
+  templates_ = ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
   double reach = 0.0;
   if (ms)
     for (int ib = 0; ib < ms->n_body(); ++ib) reach = std::max(reach, 3.0 * ms->r_bound(ib));
@@ -445,10 +413,16 @@ bool FixSorterNozzlebar::gather_candidates() {
   double **x = atom->x;
   const double *radius = atom->radius;
   candidates_.clear();
+  double max_radius = 0.0;
+  if (radius)
+    for (int i = 0; i < nall; ++i) max_radius = std::max(max_radius, radius[i]);
+  const double m = std::max(reach, max_radius) + neighbor->skin;
+  const double lo[3] = {bounds[0][0] - m, bounds[0][1] - m, bounds[0][2] - m};
+  const double hi[3] = {bounds[1][0] + m, bounds[1][1] + m, bounds[1][2] + m};
+  const double *xs = x[0];  // atom positions are one contiguous block
   for (int i = 0; i < nall; ++i) {
-    const double m = std::max(reach, radius ? radius[i] : 0.0);
-    if (x[i][0] + m >= bounds[0][0] && x[i][0] - m <= bounds[1][0] && x[i][1] + m >= bounds[0][1] &&
-        x[i][1] - m <= bounds[1][1] && x[i][2] + m >= bounds[0][2] && x[i][2] - m <= bounds[1][2])
+    const double *p = xs + 3 * i;
+    if (p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1] && p[2] >= lo[2] && p[2] <= hi[2])
       candidates_.push_back(i);
   }
   picked_.clear();
@@ -485,7 +459,6 @@ bool FixSorterNozzlebar::gather_candidates() {
 // Pushes the gathered bodies that lie in the field; returns 1 if a share went to a ghost sphere.
 int FixSorterNozzlebar::push_candidates(double dt_kick) {
   Multisphere *ms = multisphere_ ? &multisphere_->data() : nullptr;
-  ScalarContainer<int> *templates = ms ? ms->prop().getElementProperty<ScalarContainer<int>>("clumptype") : nullptr;
   const auto &bounds = bar_->bounds();
   const int nlocal = atom->nlocal;
   double **x = atom->x;
@@ -493,15 +466,13 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
   double **f = atom->f;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
+  const bool periodic = domain->xperiodic || domain->yperiodic || domain->zperiodic;
   int ghost_forces = 0;
 
   const auto push = [&](const int *first, const int *last, const double *xcm, const double *vcm, double mass,
                         int type, int clump_template, double clump_volume) {
     Vec3 lo{HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     int common_mask = ~0;
-    spheres_.clear();
-    offsets_.clear();
-    radii_.clear();
     for (const int *s = first; s != last; ++s) {
       const int i = *s;
       const double r = radius ? radius[i] : 0.0;
@@ -510,16 +481,27 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
         lo[d] = std::min(lo[d], x[i][d] - r);
         hi[d] = std::max(hi[d], x[i][d] + r);
       }
-      spheres_.push_back({{x[i][0], x[i][1], x[i][2]}, r});
-      double delta[3] = {x[i][0] - xcm[0], x[i][1] - xcm[1], x[i][2] - xcm[2]};
-      domain->minimum_image(delta);
-      offsets_.push_back({delta[0], delta[1], delta[2]});
-      radii_.push_back(r);
     }
     if (!(common_mask & groupbit)) return;
     for (int d = 0; d < 3; ++d)
       if (hi[d] < bounds[0][d] || lo[d] > bounds[1][d]) return;
-    const sorter::jet::BodySample sample = bar_->sample_body(spheres_, {xcm[0], xcm[1], xcm[2]}, open_);
+    offsets_.clear();
+    radii_.clear();
+    for (const int *s = first; s != last; ++s) {
+      const int i = *s;
+      double delta[3] = {x[i][0] - xcm[0], x[i][1] - xcm[1], x[i][2] - xcm[2]};
+      if (periodic) domain->minimum_image(delta);
+      offsets_.push_back({delta[0], delta[1], delta[2]});
+      radii_.push_back(radius ? radius[i] : 0.0);
+    }
+    sorter::jet::BodySample sample;
+    if (valves_open_ == 0 && bar_->inside({xcm[0], xcm[1], xcm[2]})) {
+      sample.in_field = true;  // all valves closed: still air, no cubes to visit
+    } else {
+      spheres_.clear();
+      for (const int *s = first; s != last; ++s) spheres_.push_back({{x[*s][0], x[*s][1], x[*s][2]}, radius ? radius[*s] : 0.0});
+      sample = bar_->sample_body(spheres_, {xcm[0], xcm[1], xcm[2]}, open_);
+    }
     if (!sample.in_field) return;
 
     const DragShape *shape = shape_of(clump_template >= 0, type, clump_template);
@@ -532,8 +514,14 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     }
     double diameter = shape->diameter;
     if (!(diameter > 0.0)) {
-      const double volume = clump_template >= 0 ? clump_volume : 4.0 / 3.0 * pi * radii_[0] * radii_[0] * radii_[0];
-      diameter = std::cbrt(6.0 * volume / pi);
+      if (clump_template < 0) {
+        diameter = 2.0 * radii_[0];
+      } else {
+        // All bodies of a template share its (Monte-Carlo) volume.
+        auto &known = volume_diameter_[clump_template];
+        if (!(known.first == clump_volume)) known = {clump_volume, std::cbrt(6.0 * clump_volume / pi)};
+        diameter = known.second;
+      }
     }
     const double slip[3] = {sample.velocity[0] - vcm[0], sample.velocity[1] - vcm[1], sample.velocity[2] - vcm[2]};
     const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
@@ -544,7 +532,7 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     stiffness_ = std::max(stiffness_, beta * update->dt / mass);
     for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
 
-    torque_free_shares(offsets_, radii_, drag, shares_);
+    torque_free_shares(offsets_, radii_, drag, shares_, centred_);
     std::size_t k = 0;
     for (const int *s = first; s != last; ++s, ++k) {
       const int i = *s;
@@ -563,7 +551,7 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     double xcm[3], vcm[3];
     ms->xcm(xcm, ib);
     ms->vcm(vcm, ib);
-    const int clump_template = templates ? (*templates)(ib) : 0;
+    const int clump_template = templates_ ? (*templates_)(ib) : 0;
     push(sphere_list_.data() + sphere_start_[slot], sphere_list_.data() + sphere_start_[slot + 1], xcm, vcm,
          ms->mass(ib), ms->atomtype(ib), clump_template, ms->volume(ib));
   }
