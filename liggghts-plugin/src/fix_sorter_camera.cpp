@@ -3,13 +3,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <chrono>
 #include <exception>
+#include <stdexcept>
 #include <thread>
-#include <tuple>
 
 #include "comm.h"
 #include "error.h"

@@ -21,8 +21,6 @@ FixStyle(sorter/camera,FixSorterCamera)
 
 namespace sorter::exchange {
 class ExchangeDirectory;
-struct Frame;
-struct NozzleCommands;
 }  // namespace sorter::exchange
 
 namespace LAMMPS_NS {
