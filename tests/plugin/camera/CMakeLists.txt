@@ -10,7 +10,7 @@ set(_check ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_camera.py)
 set(_common --launcher ${SORTER_LIGGGHTS} --mpiexec ${MPIEXEC_EXECUTABLE}
             --responder $<TARGET_FILE:camera_test_responder>)
 
-foreach(scene frames parallel clumps timeout errors)
+foreach(scene frames parallel clumps unfix timeout errors)
   add_test(NAME plugin.camera.${scene}
            COMMAND ${_check} ${scene} ${_common} --work ${CMAKE_CURRENT_BINARY_DIR}/${scene})
 endforeach()

@@ -14,6 +14,7 @@ file and the exchange against values worked out here, independently of the fix:
              of the sphere positions, extents against the template, ids advance by v/f
   lockstep   the scene against a test responder: the DEM waits for every answer, valve
              commands arrive, the exchange continues over both runs and ends with `end`
+  unfix      `unfix` between two runs ends the exchange at once (end marker), the run goes on
   timeout    lock-step with nobody answering: a clear error naming the awaited file
   errors     malformed answer, a directory holding an earlier run, bad keywords
   example    liggghts-plugin/examples/camera runs as documented and records a complete exchange
@@ -97,7 +98,7 @@ timestep        {dt}
 """
 
 
-def sphere_scene(directory, camera_options, truth=None):
+def sphere_scene(directory, camera_options, truth=None, between_runs=""):
     lines = [SPHERE_SCENE_HEAD.format(dt=DT)]
     for ident, atom_type, x0, y0, vx0, vy0 in SPHERES:
         lines.append(f"create_atoms    {atom_type} single {x0} {y0} 0.0 units box")
@@ -113,7 +114,9 @@ def sphere_scene(directory, camera_options, truth=None):
                  f"extents yes reject_types 2 3{truth_option} {camera_options}")
     lines.append("thermo_style    custom step time f_camera[1] f_camera[2] f_camera[3]")
     lines.append("thermo          500")
-    for steps in RUNS:
+    for n, steps in enumerate(RUNS):
+        if n > 0 and between_runs:
+            lines.append(between_runs)
         lines.append(f"run             {steps}")
     return "\n".join(lines) + "\n"
 
@@ -323,6 +326,25 @@ def cmd_lockstep(runner, args):
     check("no 'nozzles' fix is given" in result.stdout, "no warning about commands without a nozzle bar")
     print(f"lockstep: {args.np} rank(s), {frames} frames answered, {result.seconds:.1f} s")
     finish("lockstep")
+
+
+def cmd_unfix(runner, _args):
+    folder = runner.fresh("unfix")
+    exchange = folder / "exchange"
+    responder = subprocess.Popen([runner.responder, str(exchange), str(folder / "responder.log")],
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    result = runner.liggghts(folder, sphere_scene("exchange", "timeout 20", between_runs="unfix           camera\nthermo_style    custom step time"))
+    responder_output, _ = responder.communicate(timeout=30)
+    # Frames up to the first run's end at t = 0.02 s (frame 6 falls on its last step), none after.
+    frames = sum(1 for k in range(100) if k / RATE < RUNS[0] * DT + DT * (1 - 1e-6))
+    check(result.returncode == 0 and f"{sum(RUNS)}" in result.stdout,
+          f"the second run did not complete after unfix:\n{result.stdout[-2000:]}")
+    check(responder.returncode == 0, f"responder exited {responder.returncode}: {responder_output}")
+    check_exchange_closed(exchange, frames)
+    log = (folder / "responder.log").read_text().splitlines()
+    check(log[-1:] == [f"end {frames}"], f"responder log ends with {log[-1:]}, expected 'end {frames}'")
+    print(f"unfix: {frames} frames, then the end marker; {result.seconds:.1f} s")
+    finish("unfix")
 
 
 def cmd_timeout(runner, _args):
@@ -542,7 +564,8 @@ def cmd_example(runner, args):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("command", choices=["frames", "parallel", "clumps", "lockstep", "timeout", "errors", "example"])
+    parser.add_argument("command",
+                        choices=["frames", "parallel", "clumps", "lockstep", "unfix", "timeout", "errors", "example"])
     parser.add_argument("--launcher", required=True)
     parser.add_argument("--mpiexec", default="mpirun")
     parser.add_argument("--responder", help="camera_test_responder (lockstep, errors)")
@@ -552,7 +575,7 @@ def main():
     args = parser.parse_args()
     runner = Runner(args)
     {"frames": cmd_frames, "parallel": cmd_parallel, "clumps": cmd_clumps, "lockstep": cmd_lockstep,
-     "timeout": cmd_timeout, "errors": cmd_errors, "example": cmd_example}[args.command](runner, args)
+     "unfix": cmd_unfix, "timeout": cmd_timeout, "errors": cmd_errors, "example": cmd_example}[args.command](runner, args)
 
 
 if __name__ == "__main__":
