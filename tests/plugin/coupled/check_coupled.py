@@ -15,10 +15,8 @@ ranks split the belt at y = 0, so both see red and blue spheres), and checks:
 import argparse
 import csv
 import math
-import os
 import pathlib
 import shutil
-import subprocess
 import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -45,19 +43,13 @@ def run(runner, tracker, ranks):
     for name in ("in.coupled", "belt.stl"):
         shutil.copy(HERE / name, folder)
     jet_fields.round_jet(str(folder / "round_jet.jet"))
-    serve = subprocess.Popen([tracker, "serve", "exchange", "--predictions", "predictions.csv",
-                              "--commands", "commands.csv", "--timeout", "30"],
-                             cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    serve = [tracker, "serve", "exchange", "--predictions", "predictions.csv", "--commands", "commands.csv",
+             "--timeout", "30"]
     script = (folder / "in.coupled").read_text().replace("${exchange}", "exchange").replace("${field}",
                                                                                             "round_jet.jet")
-    result = runner.liggghts(folder, script, ranks=ranks)
-    try:
-        tracker_output, _ = serve.communicate(timeout=40)
-    except subprocess.TimeoutExpired:
-        serve.kill()
-        tracker_output, _ = serve.communicate()
+    result, tracker_status, tracker_output = runner.liggghts_with(serve, folder, script, ranks=ranks)
     check(result.returncode == 0, f"np{ranks}: LIGGGHTS failed:\n{result.stdout[-3000:]}")
-    check(serve.returncode == 0, f"np{ranks}: sorter-tracker exited {serve.returncode}:\n{tracker_output[-2000:]}")
+    check(tracker_status == 0, f"np{ranks}: sorter-tracker exited {tracker_status}:\n{tracker_output[-2000:]}")
     print(f"np{ranks}: LIGGGHTS {result.seconds:.1f} s; tracker: {tracker_output.strip()}")
     return folder, result
 
