@@ -7,7 +7,7 @@ file and the exchange against values worked out here, independently of the fix:
 
   frames     plain spheres on straight lanes under a constant x acceleration, two `run`
              commands, 300 Hz (frames between steps): every frame against the closed-form
-             trajectory x0 + v t + a t^2 / 2
+             trajectory x0 + v t + a t^2 / 2; default window, then a smaller one and a `start`
   parallel   the same scene serial and on 2 ranks (bodies cross the subdomain boundary inside
              the window): frames and truth files byte-identical, and both analytic
   clumps     two-sphere clumps (fix multisphere) at constant velocity: centres against a dump
@@ -138,14 +138,14 @@ def analytic(t):
     return state
 
 
-def in_window(x, y):
-    x_lo, x_hi, y_lo, y_hi = WINDOW
+def in_window(x, y, window=WINDOW):
+    x_lo, x_hi, y_lo, y_hi = window
     return x_lo <= x <= x_hi and y_lo <= y <= y_hi
 
 
-def expected_frame_count():
+def expected_frame_count(start=0.0):
     t_end = sum(RUNS) * DT
-    return sum(1 for k in range(10000) if k / RATE < t_end + DT * (1 - 1e-6))
+    return sum(1 for k in range(10000) if start + k / RATE < t_end + DT * (1 - 1e-6))
 
 
 # --- running ----------------------------------------------------------------------------
@@ -229,9 +229,9 @@ def check_exchange_closed(directory, frames):
           f"{directory}: expected frames 0..{frames - 1}, found {frame_names}")
 
 
-def check_sphere_frames(directory, truth_path):
+def check_sphere_frames(directory, truth_path, window=WINDOW, start=0.0):
     """Every frame of the sphere scene against the closed-form trajectories."""
-    frames = expected_frame_count()
+    frames = expected_frame_count(start)
     check_exchange_closed(directory, frames)
     truth = read_truth(truth_path)
     position_tolerance = 1.5e-7  # printing (5e-8) and the step's look-ahead (|a| dt^2 / 2 = 2.5e-10)
@@ -242,13 +242,13 @@ def check_sphere_frames(directory, truth_path):
         if not check(path.is_file(), f"missing {path}"):
             continue
         index, t, count, rows = read_frame(path)
-        t_k = k / RATE
+        t_k = start + k / RATE
         check(index == k, f"{path}: frame {index}")
         check(abs(t - t_k) <= 1e-9, f"{path}: time {t}, expected {t_k:.9f}")
         state = analytic(t_k)
-        visible = {i: s for i, s in state.items() if i != HIDDEN_ID and in_window(s[0], s[1])}
+        visible = {i: s for i, s in state.items() if i != HIDDEN_ID and in_window(s[0], s[1], window)}
         for i, s in state.items():  # the scene itself must leave no doubt at the edges
-            margin = min(abs(s[0] - WINDOW[0]), abs(s[0] - WINDOW[1]), abs(s[1] - WINDOW[2]), abs(s[1] - WINDOW[3]))
+            margin = min(abs(s[0] - window[0]), abs(s[0] - window[1]), abs(s[1] - window[2]), abs(s[1] - window[3]))
             check(margin > 1e-6, f"scene: sphere {i} within 1 um of a window edge at frame {k}")
         check(count == len(visible) == len(rows), f"{path}: count {count}, {len(rows)} rows, expected {len(visible)}")
         seen_counts.append(count)
@@ -283,19 +283,26 @@ def check_sphere_frames(directory, truth_path):
 
 # --- subcommands ------------------------------------------------------------------------
 
-def run_frames(runner, ranks=1, name="frames"):
+def run_frames(runner, ranks=1, name="frames", window=None, start=None):
     folder = runner.fresh(name)
-    result = runner.liggghts(folder, sphere_scene("exchange", "mode record", truth="truth.csv"), ranks=ranks)
+    options = "mode record"
+    if window:
+        options += " window " + " ".join(f"{v:g}" for v in window)
+    if start is not None:
+        options += f" start {start:g}"
+    result = runner.liggghts(folder, sphere_scene("exchange", options, truth="truth.csv"), ranks=ranks)
     if not check(result.returncode == 0, f"{name}: LIGGGHTS failed ({result.returncode}):\n{result.stdout[-3000:]}"
                                           f"{result.stderr[-2000:]}"):
         return folder, []
-    counts = check_sphere_frames(folder / "exchange", folder / "truth.csv")
+    counts = check_sphere_frames(folder / "exchange", folder / "truth.csv", window or WINDOW, start or 0.0)
     print(f"{name}: {ranks} rank(s), {len(counts)} frames, counts {counts}, {result.seconds:.1f} s")
     return folder, counts
 
 
 def cmd_frames(runner, _args):
     run_frames(runner)
+    # A smaller window and a first frame between steps, after the start of the run.
+    run_frames(runner, name="frames_window_start", window=(-0.08, -0.01, -0.05, 0.05), start=0.00456)
     finish("frames")
 
 
