@@ -14,11 +14,13 @@ def arguments(description):
     parser.add_argument("--launcher", required=True, help="path of sorter-liggghts")
     parser.add_argument("--mpiexec", default="mpiexec", help="MPI launcher for runs on several ranks")
     parser.add_argument("--workdir", required=True, help="directory for the runs (recreated)")
+    parser.add_argument("--serial-dir", help="with --np > 1: the run on one rank to compare with (else rerun here)")
     return parser
 
 
 def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False):
-    """Copies the input and `files` from scene_dir into workdir/run_name and runs the launcher there.
+    """Copies the input and `files` (relative to scene_dir, or absolute) into workdir/run_name and runs
+    the launcher there.
     Returns (run directory, combined screen output). Fails the test if the run fails (or succeeds
     when expect_failure)."""
     run_dir = os.path.join(args.workdir, run_name)
@@ -32,14 +34,42 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
     env = dict(os.environ)
     if np > 1:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+        # Yielding while waiting keeps two ranks from spinning against each other on a busy machine.
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+                   OMPI_MCA_mpi_yield_when_idle="1")
+    # errors="replace": LIGGGHTS-PUBLIC 3.8.0 adds a "tip of the day" to one error in ten, from freed
+    # memory in Debian's build (Error::all), so the screen output is not always valid UTF-8.
     result = subprocess.run(command, cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            universal_newlines=True, timeout=300)
+                            encoding="utf-8", errors="replace", timeout=300)
     failed = result.returncode != 0
     if failed != expect_failure:
         sys.stdout.write(result.stdout[-4000:])
         fail("%s: %s exited with %d" % (run_name, " ".join(command), result.returncode))
     return run_dir, result.stdout
+
+
+def compare_with_serial(args, run_dir, outputs, rerun):
+    """Checks that the files `outputs` of this run on args.np ranks hold the same rows as on one rank:
+    the run of --serial-dir, or rerun() -> directory of a serial run."""
+    serial_dir = args.serial_dir or rerun()
+    for name in outputs:
+        serial, parallel = sorted_lines(os.path.join(serial_dir, name)), sorted_lines(os.path.join(run_dir, name))
+        differing = [(a, b) for a, b in zip(serial, parallel) if a != b]
+        check(len(serial) == len(parallel) and not differing, "%s: np1 and np%d differ: %d vs %d lines, first %s" %
+              (name, args.np, len(serial), len(parallel), differing[:1]))
+    print("np1 and np%d: the same rows in %s" % (args.np, ", ".join(outputs)))
+
+
+def check_bad_arguments(args, scene_dir, input_name, style, cases, files=(), variables=None):
+    """Runs input_name once per (arguments, expected) of `cases` with -var arguments "..."; each run
+    must fail with exactly one ERROR line that contains "Fix <style>: <expected>"."""
+    for i, (arguments, expected) in enumerate(cases):
+        _, screen = run_scene(args, scene_dir, input_name, "bad%d" % i, files=files,
+                              variables=dict(variables or {}, arguments=arguments), expect_failure=True)
+        errors = [line for line in screen.splitlines() if line.startswith("ERROR")]
+        check(len(errors) == 1 and ("Fix %s: %s" % (style, expected)) in errors[0],
+              "'%s': expected the error '%s', got %s" % (arguments, expected, errors))
+        print("%-50s -> %s" % (arguments, errors[0]))
 
 
 def read_csv(path):
