@@ -13,3 +13,12 @@ sorter_add_catch_test(test_tracker_options SOURCES test_options.cpp LIBS sorter:
 sorter_add_catch_test(test_tracker_tracker SOURCES test_tracker.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_daemon SOURCES test_daemon.cpp LIBS sorter::tracking sorter_synthetic_belt)
 sorter_add_catch_test(test_tracker_belt_scene SOURCES test_belt_scene.cpp LIBS sorter::tracking sorter_synthetic_belt)
+
+# The executable itself: --help documents the options, bad command lines exit 2, run errors 1.
+add_test(NAME sorter_tracker_help COMMAND sorter-tracker --help)
+set_tests_properties(sorter_tracker_help PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "--window-x-max M.*\\[0\\].*--duration S.*\\[0.005\\]")
+add_test(NAME sorter_tracker_bad_option COMMAND sorter-tracker replay . --bar-y 1)
+set_tests_properties(sorter_tracker_bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME sorter_tracker_missing_directory COMMAND sorter-tracker replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-frames)
+set_tests_properties(sorter_tracker_missing_directory PROPERTIES LABELS unit WILL_FAIL TRUE)

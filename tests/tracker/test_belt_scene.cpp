@@ -2,6 +2,7 @@
 // End to end on the synthetic belt: tracking against the line-scan baseline (DESIGN §4, §8).
 #include <cmath>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -55,10 +56,24 @@ Deviations run_scene(const BeltSceneParameters& p, TrackerParameters tracker_par
   return out;
 }
 
-void print(const char* name, const std::vector<double>& values) {
+void print(const std::string& name, const std::vector<double>& values) {
   const auto b = box_statistics(values);
   std::cout << name << ": median " << b.median << ", box [" << b.q1 << ", " << b.q3 << "], whiskers ["
             << b.whisker_low << ", " << b.whisker_high << "]\n";
+}
+
+void report(const std::string& scene, const Deviations& d) {
+  print(scene + " tracking time [ms]", d.tracking_time_ms);
+  print(scene + " line scan time [ms]", d.line_scan_time_ms);
+  print(scene + " tracking y [mm]", d.tracking_y_mm);
+  print(scene + " line scan y [mm]", d.line_scan_y_mm);
+  std::cout << scene << ": " << d.predictions << " predictions for " << d.crossed_particles << " particles, "
+            << d.duplicates << " duplicates, " << d.wrong_color << " wrong colour\n";
+}
+
+// part / whole as a fraction of the particles that crossed.
+double share(long part, const Deviations& d) {
+  return static_cast<double>(part) / static_cast<double>(d.crossed_particles);
 }
 
 }  // namespace
@@ -67,18 +82,13 @@ TEST_CASE("tracking predicts the nozzle-bar time far better than line scan", "[s
   BeltSceneParameters p;
   p.seed = 11;
   const Deviations d = run_scene(p, TrackerParameters{});
-  print("tracking time [ms]", d.tracking_time_ms);
-  print("line scan time [ms]", d.line_scan_time_ms);
-  print("tracking y [mm]", d.tracking_y_mm);
-  print("line scan y [mm]", d.line_scan_y_mm);
-  std::cout << d.predictions << " predictions for " << d.crossed_particles << " particles, " << d.duplicates
-            << " duplicates, " << d.wrong_color << " wrong colour\n";
+  report("base", d);
 
   REQUIRE(d.crossed_particles > 800);
   // Nearly every particle gets exactly one prediction, with its own colour.
-  CHECK(static_cast<double>(d.matched_particles) >= 0.97 * static_cast<double>(d.crossed_particles));
-  CHECK(static_cast<double>(d.duplicates) <= 0.01 * static_cast<double>(d.crossed_particles));
-  CHECK(static_cast<double>(d.wrong_color) <= 0.01 * static_cast<double>(d.crossed_particles));
+  CHECK(share(d.matched_particles, d) >= 0.97);
+  CHECK(share(d.duplicates, d) <= 0.01);
+  CHECK(share(d.wrong_color, d) <= 0.01);
 
   const auto tracking = box_statistics(d.tracking_time_ms);
   const auto line_scan = box_statistics(d.line_scan_time_ms);
@@ -98,12 +108,10 @@ TEST_CASE("tracking keeps its advantage on a crowded belt with missed detections
   p.detection_probability = 0.95;
   p.noise_sigma = 2e-4;
   const Deviations d = run_scene(p, TrackerParameters{});
-  print("crowded tracking time [ms]", d.tracking_time_ms);
-  print("crowded line scan time [ms]", d.line_scan_time_ms);
-  std::cout << d.predictions << " predictions for " << d.crossed_particles << " particles, " << d.duplicates
-            << " duplicates, " << d.wrong_color << " wrong colour\n";
+  report("crowded", d);
   REQUIRE(d.crossed_particles > 2000);
-  CHECK(static_cast<double>(d.matched_particles) >= 0.9 * static_cast<double>(d.crossed_particles));
-  CHECK(static_cast<double>(d.wrong_color) <= 0.02 * static_cast<double>(d.crossed_particles));
+  CHECK(share(d.matched_particles, d) >= 0.9);
+  CHECK(share(d.duplicates, d) <= 0.01);
+  CHECK(share(d.wrong_color, d) <= 0.02);
   CHECK(box_statistics(d.tracking_time_ms).iqr * 4.0 < box_statistics(d.line_scan_time_ms).iqr);
 }

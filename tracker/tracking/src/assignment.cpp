@@ -48,16 +48,23 @@ void AssignmentSolver::solve_square(int n, const Cost* c, detail::JonkerVolgenan
   free_rows_.resize(n);
 
   // Column reduction, last column first (it leaves more rows free for the cheap phases).
-  for (int j = n - 1; j >= 0; --j) {
-    int best_row = 0;
-    Cost best = cost(0, j);
-    for (int i = 1; i < n; ++i) {
-      if (cost(i, j) < best) {
-        best = cost(i, j);
-        best_row = i;
+  // The column minima are found row by row, in memory order (first row wins ties).
+  std::vector<Cost>& column_min = work.distance;
+  std::vector<int>& column_argmin = column_list_;
+  column_min.assign(c, c + n);
+  column_argmin.assign(n, 0);
+  for (int i = 1; i < n; ++i) {
+    const Cost* row = c + static_cast<std::size_t>(i) * n;
+    for (int j = 0; j < n; ++j) {
+      if (row[j] < column_min[j]) {
+        column_min[j] = row[j];
+        column_argmin[j] = i;
       }
     }
-    v[j] = best;
+  }
+  for (int j = n - 1; j >= 0; --j) {
+    const int best_row = column_argmin[j];
+    v[j] = column_min[j];
     if (++matches_[best_row] == 1) {
       x[best_row] = j;
       y[j] = best_row;
