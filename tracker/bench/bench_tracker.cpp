@@ -55,41 +55,40 @@ int run_assignment(int repeats) {
   std::mt19937_64 rng(2018);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   AssignmentSolver solver;
-  std::printf("# dense uniform [0,1) costs, %d matrices per n, best of %d calls each\n", matrices, repeats);
-  std::printf("%6s %12s %12s %8s %s\n", "n", "ours_ms", "scipy_ms", "ratio", "same_cost");
+  std::printf("# dense uniform [0,1) costs, %d matrices per n, best of %d calls each; times in ms\n", matrices,
+              repeats);
+  std::printf("%6s | %10s %10s %7s | %10s %10s %7s | %s\n", "n", "ours_cpu", "scipy_cpu", "ratio", "ours_wall",
+              "scipy_wall", "ratio", "same optimal cost");
   for (const int n : sizes) {
     std::vector<std::vector<double>> costs(matrices, std::vector<double>(static_cast<std::size_t>(n) * n));
-    std::string files;
+    const auto matrix_file = [&](int m) { return scratch / ("costs_" + std::to_string(n) + "_" + std::to_string(m) + ".f64"); };
     for (int m = 0; m < matrices; ++m) {
       for (double& c : costs[m]) c = uniform(rng);
-      const fs::path file = scratch / ("costs_" + std::to_string(n) + "_" + std::to_string(m) + ".f64");
-      std::ofstream out(file.string(), std::ios::binary);
+      std::ofstream out(matrix_file(m).string(), std::ios::binary);
       out.write(reinterpret_cast<const char*>(costs[m].data()), static_cast<std::streamsize>(costs[m].size() * sizeof(double)));
-      files += " " + file.string();
     }
-    const std::string command = std::string("/usr/bin/python3 ") + SORTER_SCIPY_HELPER + " " +
-                                std::to_string(repeats) + " " + std::to_string(n) + files;
-    FILE* scipy = ::popen(command.c_str(), "r");
-    if (!scipy) throw std::runtime_error("cannot run " + command);
-    std::vector<double> scipy_seconds(matrices), scipy_cost(matrices);
+    // Per matrix: scipy's calls, then ours, so both see the machine in the same state.
     for (int m = 0; m < matrices; ++m) {
-      if (std::fscanf(scipy, "%lf %lf", &scipy_seconds[m], &scipy_cost[m]) != 2) {
-        ::pclose(scipy);
-        throw std::runtime_error("no answer from " + command);
-      }
-    }
-    if (::pclose(scipy) != 0) throw std::runtime_error(command + " failed");
+      const std::string command = std::string("/usr/bin/python3 ") + SORTER_SCIPY_HELPER + " " +
+                                  std::to_string(repeats) + " " + std::to_string(n) + " " + matrix_file(m).string();
+      FILE* scipy = ::popen(command.c_str(), "r");
+      if (!scipy) throw std::runtime_error("cannot run " + command);
+      double scipy_wall = 0.0, scipy_cpu = 0.0, scipy_cost = 0.0;
+      const int fields = std::fscanf(scipy, "%lf %lf %lf", &scipy_wall, &scipy_cpu, &scipy_cost);
+      if (::pclose(scipy) != 0 || fields != 3) throw std::runtime_error(command + " failed");
 
-    for (int m = 0; m < matrices; ++m) {
-      double best = 1e300, cost = 0.0;
+      double best_wall = 1e300, best_cpu = 1e300, cost = 0.0;
       for (int r = 0; r < repeats; ++r) {
+        const double cpu = thread_cpu_seconds();
         const auto start = Clock::now();
         cost = solver.solve(CostView{costs[m].data(), n, n}).cost;
-        best = std::min(best, seconds_since(start));
+        best_wall = std::min(best_wall, seconds_since(start));
+        best_cpu = std::min(best_cpu, thread_cpu_seconds() - cpu);
       }
-      const bool same = std::fabs(cost - scipy_cost[m]) <= 1e-9 * std::max(1.0, std::fabs(cost));
-      std::printf("%6d %12.3f %12.3f %8.2f %s (%.12g vs %.12g)\n", n, best * 1e3, scipy_seconds[m] * 1e3,
-                  scipy_seconds[m] / best, same ? "yes" : "NO", cost, scipy_cost[m]);
+      const bool same = std::fabs(cost - scipy_cost) <= 1e-9 * std::max(1.0, std::fabs(cost));
+      std::printf("%6d | %10.3f %10.3f %7.2f | %10.3f %10.3f %7.2f | %s (%.12g vs %.12g)\n", n, best_cpu * 1e3,
+                  scipy_cpu * 1e3, scipy_cpu / best_cpu, best_wall * 1e3, scipy_wall * 1e3, scipy_wall / best_wall,
+                  same ? "yes" : "NO", cost, scipy_cost);
       std::fflush(stdout);
       if (!same) return 1;
     }
