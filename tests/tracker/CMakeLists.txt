@@ -12,6 +12,8 @@ sorter_add_catch_test(test_tracker_prediction SOURCES test_prediction.cpp LIBS s
 sorter_add_catch_test(test_tracker_options SOURCES test_options.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_tracker SOURCES test_tracker.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_daemon SOURCES test_daemon.cpp LIBS sorter::tracking sorter_synthetic_belt)
+target_compile_definitions(test_tracker_daemon PRIVATE SORTER_TRACKER_EXECUTABLE="$<TARGET_FILE:sorter-tracker>")
+add_dependencies(test_tracker_daemon sorter-tracker)
 sorter_add_catch_test(test_tracker_belt_scene SOURCES test_belt_scene.cpp LIBS sorter::tracking sorter_synthetic_belt)
 
 # The executable itself: --help documents the options, bad command lines exit 2, run errors 1.

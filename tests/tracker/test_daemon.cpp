@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // serve and replay: identical outputs on the same frames, DESIGN §6 CSVs, bad input.
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -116,6 +117,31 @@ TEST_CASE("serve in lock-step and replay give identical predictions and commands
     }
   }
   CHECK(row == command_lines.size());
+}
+
+TEST_CASE("the sorter-tracker executable serves a DEM running in another process", "[daemon]") {
+  const testing::BeltScene scene = small_scene();
+  TemporaryDirectory exchange_dir, serve_out, replay_out;
+  const std::string command = std::string(SORTER_TRACKER_EXECUTABLE) + " serve " + exchange_dir.path.string() +
+                              " --quiet --timeout 20 --predictions " + (serve_out.path / "p.csv").string() +
+                              " --commands " + (serve_out.path / "c.csv").string();
+  int status = -1;
+  std::thread daemon([&] { status = std::system(command.c_str()); });
+  const exchange::ExchangeDirectory dem(exchange_dir.path);
+  long commands = 0;
+  for (const exchange::Frame& frame : scene.frames) {
+    dem.write_frame(frame);
+    commands += static_cast<long>(dem.wait_nozzle_commands(frame.index).commands.size());
+  }
+  dem.write_end();
+  daemon.join();
+  CHECK(status == 0);
+  CHECK(commands > 5);
+
+  DaemonOptions o = options_for(Mode::replay, exchange_dir.path, replay_out.path);
+  run_replay(o);
+  CHECK(read(serve_out.path / "p.csv") == read(replay_out.path / "predictions.csv"));
+  CHECK(read(serve_out.path / "c.csv") == read(replay_out.path / "commands.csv"));
 }
 
 TEST_CASE("a malformed frame stops replay naming file and line, keeping earlier outputs", "[daemon]") {
