@@ -29,6 +29,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+import scene_runner  # noqa: E402  (the plugin's shared bad-input checker)
+
 DT = 1.0e-5
 ACCEL_X = -5.0  # fix gravity 5.0 vector -1 0 0
 RATE = 300.0    # Hz: 1/f = 333.3 steps, so frames fall between steps
@@ -415,16 +418,23 @@ def cmd_errors(runner, _args):
     expect_error(runner, "errors_stale", sphere_scene("exchange", "mode record"),
                  ["sorter/camera", "already holds frame_00000000.txt"], before=stale)
 
+    # Keyword errors, through the plugin's shared bad-input checker: one ERROR line, naming the style.
     bad_keywords = [
-        ("keyword", "mode record colour 3", "Fix sorter/camera: unknown keyword 'colour'"),
-        ("window", "mode record window 0 -0.1 -0.09 0.09", "keyword 'window' expects x_lo < x_hi"),
-        ("rate", "mode record rate fast", "Fix sorter/camera: keyword 'rate' expects a number, got 'fast'"),
-        ("rate_zero", "mode record rate 0", "keyword 'rate' expects a value > 0 [Hz], got '0'"),
-        ("nozzles", "nozzles integrate", "fix 'integrate' (nve/sphere) cannot open valves"),
-        ("record_nozzles", "mode record nozzles integrate", "keyword 'nozzles' needs mode lockstep"),
+        ("mode record colour 3", "unknown keyword 'colour'"),
+        ("mode record window 0 -0.1 -0.09 0.09", "keyword 'window' expects x_lo < x_hi"),
+        ("mode record rate fast", "keyword 'rate' expects a number, got 'fast'"),
+        ("mode record rate 0", "keyword 'rate' expects a value > 0 [Hz], got '0'"),
+        ("mode record nozzles integrate", "keyword 'nozzles' needs mode lockstep"),
+        ("mode sometimes", "keyword 'mode' expects lockstep or record, got 'sometimes'"),
+        ("mode record reject_types 7", "reject_types: atom type '7' is not in 1..3"),
     ]
-    for name, options, fragment in bad_keywords:
-        expect_error(runner, f"errors_{name}", sphere_scene("exchange", options), [fragment])
+    folder = runner.fresh("errors_keywords")
+    (folder / "in.bad").write_text(sphere_scene("exchange", "${arguments}"))
+    shared = argparse.Namespace(launcher=runner.launcher, mpiexec=runner.mpiexec, workdir=str(folder))
+    scene_runner.check_bad_arguments(shared, str(folder), "in.bad", "sorter/camera", bad_keywords)
+
+    expect_error(runner, "errors_nozzles", sphere_scene("exchange", "nozzles integrate"),
+                 ["fix 'integrate' (nve/sphere) cannot open valves"])
     finish("errors")
 
 
