@@ -73,8 +73,11 @@ void check_consistent(const Assignment& a, const std::vector<double>& c, int row
 }  // namespace
 
 TEST_CASE("assignment matches brute force on small random instances", "[assignment]") {
+  // With and without augmenting row reduction, so that the shortest-augmenting-path phase
+  // is checked on its own too (after the reduction few rows are left for it).
+  const bool reduction = GENERATE(true, false);
   std::mt19937_64 rng(20260415);
-  AssignmentSolver solver;  // one solver for all: reusing the workspace must not leak state
+  AssignmentSolver solver(reduction);  // one solver for all: reusing the workspace must not leak state
   long instances = 0;
   for (int rows = 0; rows <= 7; ++rows) {
     for (int cols = 0; cols <= 7; ++cols) {
@@ -92,7 +95,8 @@ TEST_CASE("assignment matches brute force on small random instances", "[assignme
           }
           const Assignment& a = solver.solve(CostView{c.data(), rows, cols});
           const BruteForce expected = brute_force(c, rows, cols);
-          INFO("rows " << rows << " cols " << cols << " flavour " << flavour << " repeat " << repeat);
+          INFO("reduction " << reduction << " rows " << rows << " cols " << cols << " flavour " << flavour
+                             << " repeat " << repeat);
           check_consistent(a, c, rows, cols);
           REQUIRE(a.size == expected.size);
           REQUIRE(a.cost == Approx(expected.cost).margin(1e-9));
@@ -202,4 +206,102 @@ TEST_CASE("sparse row assignment matches the dense solver and refuses infeasible
   }
   SparseRows two_rows_one_column{2, 1, {0, 1, 2}, {0, 0}, {1.0, 2.0}};
   CHECK_THROWS_WITH(sparse.solve(two_rows_one_column), Catch::Contains("cannot be assigned"));
+}
+
+namespace {
+
+// Textbook O(n^2 m) Hungarian method with row and column potentials (rows <= cols, finite
+// costs), written independently of the solver: the reference for sizes brute force cannot reach.
+double hungarian_reference(const std::vector<double>& c, int rows, int cols) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(rows + 1, 0.0), v(cols + 1, 0.0);
+  std::vector<int> p(cols + 1, 0), way(cols + 1, 0);  // p[j]: row (1-based) holding column j
+  for (int i = 1; i <= rows; ++i) {
+    p[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(cols + 1, inf);
+    std::vector<bool> used(cols + 1, false);
+    do {
+      used[j0] = true;
+      const int i0 = p[j0];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= cols; ++j) {
+        if (used[j]) continue;
+        const double cur = c[static_cast<std::size_t>(i0 - 1) * cols + (j - 1)] - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= cols; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const int j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  double total = 0.0;
+  for (int j = 1; j <= cols; ++j) {
+    if (p[j] != 0) total += c[static_cast<std::size_t>(p[j] - 1) * cols + (j - 1)];
+  }
+  return total;
+}
+
+}  // namespace
+
+TEST_CASE("assignment matches an independent Hungarian method on medium random instances", "[assignment]") {
+  // Large enough that many rows survive augmenting row reduction and go through the
+  // shortest-augmenting-path phase, whose price updates the next searches depend on.
+  const bool reduction = GENERATE(true, false);
+  std::mt19937_64 rng(4242);
+  AssignmentSolver solver(reduction);
+  int instances = 0;
+  for (int repeat = 0; repeat < 400; ++repeat) {
+    const int rows = 5 + static_cast<int>(rng() % 60);
+    const int cols = rows + static_cast<int>(rng() % 3 == 0 ? rng() % 20 : 0);
+    std::vector<double> c(static_cast<std::size_t>(rows) * cols);
+    // Real costs, integer ties, costs spanning 12 decades, rank-structured costs.
+    const int flavour = repeat % 4;
+    std::uniform_real_distribution<double> real(0.0, 1.0);
+    std::uniform_int_distribution<int> small(0, 4);
+    std::uniform_real_distribution<double> exponent(-6.0, 6.0);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        double& value = c[static_cast<std::size_t>(i) * cols + j];
+        switch (flavour) {
+          case 0: value = real(rng); break;
+          case 1: value = small(rng); break;
+          case 2: value = std::pow(10.0, exponent(rng)); break;
+          default: value = real(rng) * (i + 1) + real(rng) * (j + 1); break;
+        }
+      }
+    }
+    const double expected = hungarian_reference(c, rows, cols);
+    INFO("reduction " << reduction << " repeat " << repeat << " rows " << rows << " cols " << cols);
+    const Assignment& a = solver.solve(CostView{c.data(), rows, cols});
+    check_consistent(a, c, rows, cols);
+    REQUIRE(a.size == rows);
+    REQUIRE(a.cost == Approx(expected).epsilon(1e-12).margin(1e-9));
+    // The transposed problem has the same optimum.
+    std::vector<double> t(c.size());
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) t[static_cast<std::size_t>(j) * rows + i] = c[static_cast<std::size_t>(i) * cols + j];
+    REQUIRE(solver.solve(CostView{t.data(), cols, rows}).cost == Approx(expected).epsilon(1e-12).margin(1e-9));
+    ++instances;
+  }
+  CHECK(instances == 400);
 }

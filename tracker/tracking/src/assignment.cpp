@@ -98,7 +98,7 @@ void AssignmentSolver::solve_square(int n, const Cost* c, detail::JonkerVolgenan
   }
 
   // Augmenting row reduction: two passes, each bounded so that rounding cannot make it cycle.
-  if (n > 1) {
+  if (n > 1 && augmenting_row_reduction_) {
     const long step_limit = 8L * n;
     for (int pass = 0; pass < 2 && free_count > 0; ++pass) {
       const int previous_free = free_count;

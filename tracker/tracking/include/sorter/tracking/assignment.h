@@ -56,6 +56,11 @@ struct JonkerVolgenantWorkspace {
 /// frame does not allocate in steady state. Not thread-safe; use one solver per thread.
 class AssignmentSolver {
 public:
+  /// `augmenting_row_reduction = false` skips that phase, leaving all remaining rows to the
+  /// shortest augmenting paths: slower, the same optimum; tests use it to exercise that phase.
+  explicit AssignmentSolver(bool augmenting_row_reduction = true)
+      : augmenting_row_reduction_(augmenting_row_reduction) {}
+
   /// Throws std::invalid_argument on NaN, -infinity, or |cost| > 1e150 (overflow guard).
   const Assignment& solve(const CostView& costs);
 
@@ -63,6 +68,7 @@ private:
   template <class Cost>
   void solve_square(int n, const Cost* cost, detail::JonkerVolgenantWorkspace<Cost>& work);
 
+  bool augmenting_row_reduction_;
   Assignment result_;
   detail::JonkerVolgenantWorkspace<double> real_;
   detail::JonkerVolgenantWorkspace<detail::LexicographicCost> lexicographic_;
