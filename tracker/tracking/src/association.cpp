@@ -75,12 +75,9 @@ const std::vector<int>& GlobalNearestNeighbour::associate(const std::vector<Inno
   for (const Edge& e : edges_) ++edge_start_[component_of_root_[find_root(e.track)] + 1];
   std::partial_sum(edge_start_.begin(), edge_start_.end(), edge_start_.begin());
   edge_order_.resize(edges_.size());
-  {
-    std::vector<int>& cursor = component_tracks_;  // reused as scratch here
-    cursor.assign(edge_start_.begin(), edge_start_.end() - 1);
-    for (int k = 0; k < static_cast<int>(edges_.size()); ++k) {
-      edge_order_[cursor[component_of_root_[find_root(edges_[k].track)]]++] = k;
-    }
+  cursor_.assign(edge_start_.begin(), edge_start_.end() - 1);
+  for (int k = 0; k < static_cast<int>(edges_.size()); ++k) {
+    edge_order_[cursor_[component_of_root_[find_root(edges_[k].track)]]++] = k;
   }
 
   local_index_.assign(nodes, -1);
@@ -165,7 +162,7 @@ void GlobalNearestNeighbour::solve_sparse(int first, int last, int track_count) 
   std::partial_sum(sparse_.row_start.begin(), sparse_.row_start.end(), sparse_.row_start.begin());
   sparse_.column.resize(sparse_.row_start.back());
   sparse_.cost.resize(sparse_.row_start.back());
-  std::vector<int>& cursor = edge_start_cursor_;
+  std::vector<int>& cursor = cursor_;
   cursor.assign(sparse_.row_start.begin(), sparse_.row_start.end() - 1);
   for (int k = first; k < last; ++k) {
     const Edge& e = edges_[edge_order_[k]];

@@ -70,7 +70,7 @@ private:
   std::vector<int> by_x_;
   std::vector<double> sorted_x_;
   std::vector<Edge> edges_;
-  std::vector<int> parent_, component_of_root_, edge_start_, edge_order_, edge_start_cursor_;
+  std::vector<int> parent_, component_of_root_, edge_start_, edge_order_, cursor_;
   std::vector<int> local_index_, component_tracks_, component_measurements_;
   std::vector<double> augmented_;
   int largest_cluster_ = 0;
