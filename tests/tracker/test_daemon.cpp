@@ -153,7 +153,9 @@ TEST_CASE("a malformed frame stops replay naming file and line, keeping earlier 
     const char* message;
   };
   const std::vector<Case> cases = {
-      {"wrong count", "frame 60\ntime 0.300000000\ncount 3\n-0.05 0.01 1\n-0.04 0.02 0\n", ":5:", "expected 3 particle lines"},
+      // The missing third particle line is line 6.
+      {"count too large", "frame 60\ntime 0.300000000\ncount 3\n-0.05 0.01 1\n-0.04 0.02 0\n", ":6:", "expected 3 particle lines"},
+      {"count too small", "frame 60\ntime 0.300000000\ncount 1\n-0.05 0.01 1\n-0.04 0.02 0\n", ":5:", "expected the end"},
       {"not a number", "frame 60\ntime 0.300000000\ncount 1\n-0.05 abc 1\n", ":4:", "y [m]"},
       {"NaN", "frame 60\ntime 0.300000000\ncount 1\nnan 0.01 1\n", ":4:", "finite"},
       {"missing header", "frame 60\ncount 1\n-0.05 0.01 1\n", ":2:", "'time <value>'"},
