@@ -1,20 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sorter/tracking/daemon.h"
 
-#include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <utility>
 #include <vector>
 
-#include <boost/filesystem/operations.hpp>
 
 #include "sorter/exchange/exchange_directory.h"
 #include "sorter/exchange/text_format.h"
 
 namespace sorter::tracking {
 
-namespace fs = boost::filesystem;
 using exchange::format_fixed;
 
 namespace {
@@ -47,36 +43,6 @@ void account(RunSummary& summary, const exchange::Frame& frame, const FrameResul
   summary.predictions += static_cast<long>(result.predictions.size());
   summary.commands += static_cast<long>(result.commands.size());
   summary.unpredictable_exits += result.unpredictable_exits;
-}
-
-// Replay input: frame_<digits>.txt, sorted by frame number.
-std::vector<std::pair<long, fs::path>> list_frames(const fs::path& directory) {
-  if (!fs::is_directory(directory)) throw std::runtime_error(directory.string() + " is not a directory");
-  std::vector<std::pair<long, fs::path>> frames;
-  for (const fs::directory_entry& entry : fs::directory_iterator(directory)) {
-    const std::string name = entry.path().filename().string();
-    constexpr std::size_t prefix = 6, suffix = 4;  // "frame_", ".txt"
-    if (name.size() <= prefix + suffix || name.rfind("frame_", 0) != 0 ||
-        name.compare(name.size() - suffix, suffix, ".txt") != 0) {
-      continue;
-    }
-    const std::string digits = name.substr(prefix, name.size() - prefix - suffix);
-    if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) continue;
-    if (fs::exists(entry.path().string() + ".lock")) {
-      throw std::runtime_error(entry.path().string() + ".lock exists: the frame is still being written");
-    }
-    frames.emplace_back(std::stol(digits), entry.path());
-  }
-  std::sort(frames.begin(), frames.end());
-  return frames;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path.string(), std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
 }
 
 }  // namespace
@@ -146,14 +112,11 @@ RunSummary run_replay(const DaemonOptions& options) {
   try {
     Tracker tracker(options.tracker);
     ResultWriter writer(options.predictions_path, options.commands_path);
-    for (const auto& [index, path] : list_frames(options.directory)) {
-      const exchange::Frame frame = exchange::parse_frame(read_text(path), path.string());
-      if (frame.index != index) {
-        throw exchange::FormatError(path.string(), 1, "expected 'frame " + std::to_string(index) +
-                                                          "' as in the file name, found 'frame " +
-                                                          std::to_string(frame.index) + "'");
-      }
-      const FrameResult& result = track_frame(tracker, frame, path.string());
+    const exchange::ExchangeDirectory recording(options.directory);
+    for (const long index : recording.published_frames()) {
+      const exchange::Frame frame = recording.read_frame(index);
+      const std::string path = (recording.path() / exchange::frame_file_name(index)).string();
+      const FrameResult& result = track_frame(tracker, frame, path);
       writer.write(result);
       account(summary, frame, result);
     }
