@@ -31,6 +31,7 @@ AIR = dict(x=30.0, y=30.0, z=160.0)
 
 # Resolutions: cells across an outlet, and the far-field cell sizes [mm].
 MESHES = {
+    "coarse": dict(n_outlet=3, far_x=7.5, far_y=11.0, near_z=1.8, far_z=11.0),
     "quick": dict(n_outlet=4, far_x=6.0, far_y=9.0, near_z=1.4, far_z=9.0),
     "medium": dict(n_outlet=5, far_x=4.8, far_y=7.2, near_z=1.1, far_z=7.2),
     "fine": dict(n_outlet=6, far_x=4.0, far_y=6.0, near_z=0.9, far_z=6.0),
