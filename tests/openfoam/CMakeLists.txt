@@ -14,7 +14,7 @@ set_tests_properties(openfoam_export_analytic PROPERTIES LABELS "openfoam;unit" 
 add_test(NAME openfoam_quick_case
          COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_case_run.py
                  --work ${CMAKE_CURRENT_BINARY_DIR}/quick-case --mesh quick --np 2
-                 --l2-tolerance 0.30 --axis-tolerance 0.10)
+                 --l2-tolerance 0.10 --axis-tolerance 0.03)
 set_tests_properties(openfoam_quick_case PROPERTIES LABELS "openfoam" TIMEOUT 600
                      ENVIRONMENT "${openfoam_env}")
 
