@@ -178,12 +178,12 @@ def main(argv=None):
     fig_hw.savefig(os.path.join(args.figures, "openfoam-halfwidth.png"), dpi=110)
 
     # The plane 20 mm in front of the valve (the paper's Fig. 8): CFD and exported cubes.
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, ax = plt.subplots(1, 3, figsize=(16, 4.4), constrained_layout=True)
     lo, hi, U = ref.plane(0.020)
     speed = np.linalg.norm(U, axis=1)
     norm = matplotlib.colors.Normalize(0, speed.max())
     for (x0, y0), (x1, y1), v in zip(lo * 1e3, hi * 1e3, speed):
-        if abs(x0) < 12 and abs(y0) < 12:
+        if x1 > -12 and x0 < 12 and y1 > -12 and y0 < 12:
             ax[0].add_patch(plt.Rectangle((x0, y0), x1 - x0, y1 - y0, color=plt.cm.viridis(norm(v)), lw=0))
     ax[0].set(xlim=(-12, 12), ylim=(-12, 12), aspect="equal", xlabel="a [mm]", ylabel="b [mm]",
               title="%s CFD, |U| at s = 20 mm" % ref.label)
@@ -207,7 +207,7 @@ def main(argv=None):
                                                        (field.origin[1] + (j0 + 1) * field.spacing) * 1e3))
     ax[2].set(xlabel="a [mm]", ylabel="U_s [m/s]", xlim=(-12, 12), title="profile across the bar, s = 20 mm")
     ax[2].legend(fontsize=7)
-    fig.savefig(os.path.join(args.figures, "openfoam-plane20mm.png"), dpi=110, bbox_inches="tight")
+    fig.savefig(os.path.join(args.figures, "openfoam-plane20mm.png"), dpi=110)
 
     # Fluxes kept by the export.
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
@@ -235,9 +235,9 @@ def main(argv=None):
 
     # Error of each mesh against the reference, against run time.
     if len(sols) > 1:
-        print("\n| mesh | clock [s] | L2 error of the jet field vs %s | U(0,0,20 mm) error | U(0,0,50 mm) error | B error |"
+        print("\n| mesh | CPU [s] | clock [s] | L2 error of the jet field vs %s | U(0,0,20 mm) error | U(0,0,50 mm) error | B error |"
               % ref.label)
-        print("| --- | --- | --- | --- | --- | --- |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
         fig, ax = plt.subplots(figsize=(6.5, 4.5))
         rows = []
         for sol in sols[:-1]:
@@ -246,14 +246,15 @@ def main(argv=None):
             u50, u50_ref = (np.interp(0.05, s, summary[x]["uc"]) for x in (sol.label, ref.label))
             e50 = abs(u50 / u50_ref - 1)
             eb = abs(summary[sol.label]["b"] / law["b"] - 1)
-            rows.append((sol.clock, l2, e20, e50))
-            print("| %s | %.0f | %.4f | %.4f | %.4f | %.4f |" % (sol.label, sol.clock, l2, e20, e50, eb))
-            ax.annotate(sol.label, (sol.clock, l2))
+            rows.append((sol.cpu, l2, e20, e50))
+            print("| %s | %.0f | %.0f | %.4f | %.4f | %.4f | %.4f |" % (sol.label, sol.cpu, sol.clock, l2, e20, e50, eb))
+            ax.annotate(sol.label, (sol.cpu, l2))
         rows = np.array(rows)
         ax.loglog(rows[:, 0], rows[:, 1], "o-", label="jet field, relative L2")
         ax.loglog(rows[:, 0], rows[:, 2], "s-", label="U on the axis at 20 mm")
         ax.loglog(rows[:, 0], rows[:, 3], "^-", label="U on the axis at 50 mm")
-        ax.set(xlabel="simpleFoam wall-clock time [s] (shared 2-core machine)", ylabel="relative error vs %s" % ref.label,
+        ax.axvline(ref.cpu, color="k", ls=":", label="%s run (reference)" % ref.label)
+        ax.set(xlabel="simpleFoam CPU time [s], 1 core", ylabel="relative error vs %s" % ref.label,
                title="Error against run time")
         ax.legend(fontsize=8)
         fig.tight_layout()
