@@ -9,7 +9,7 @@ Parts (one STL each, so that each gets its own wall material and motion):
   slide       inclined chute with side walls from the feeder lip onto the belt
   belt        flat belt x in [-L - overlap, 0], moves with surface_vel
   belt_walls  side walls along the belt
-  nozzle_bar  the bar's body below the flight path (only once placed)
+  nozzle_bar  the bar's body below the flight path (only once placed, and on request)
   separation  splitter plate and the reject compartment's end wall (only once placed)
 """
 import math
@@ -44,6 +44,7 @@ class Layout:
     # Placed from a preliminary run (None: not built).
     bar_z: float = None               # z of the nozzle outlets at x = BAR_X
     bar_thickness: float = 0.012
+    bar_body: bool = False            # the bar as an obstacle below the flight path
     splitter_x: float = None
     splitter_z: float = None          # splitter's top edge
     floor_z: float = -0.24            # compartments open below; the box ends just under
@@ -165,7 +166,7 @@ def parts(layout):
     x0, x1, y0, y1, z0, z1 = L.container_box
     p["container"] = (_rect_yz(x0, y0, y1, z0, z1) + _rect_yz(x1, y0, y1, z0, z1)
                       + _rect_x(x0, x1, y0, y0, z0, z1) + _rect_x(x0, x1, y1, y1, z0, z1))
-    if L.bar_z is not None:
+    if L.bar_z is not None and L.bar_body:
         # The bar's top face holds the outlets at z = bar_z; a closed box below it.
         t = L.bar_thickness
         bx0, bx1, bz0, bz1 = BAR_X - t / 2, BAR_X + t / 2, L.bar_z - 2 * t, L.bar_z
