@@ -25,9 +25,9 @@ VARIATIONS = {
     "rate-300": dict(frame_rate=300),
 }
 
-# The demo: same physics and machine, a short feeder, a small container and 2 g of
-# peppercorns (about 74 particles) so that four runs fit in a few minutes.
-DEMO = dict(batch_mass=0.002, t_end=2.5, settle_time=0.15, overlap_every=20)
+# The demo: same physics and machine, a short feeder, a small container and 1.5 g of
+# peppercorns (about 55 particles) so that four runs fit in a few minutes.
+DEMO = dict(batch_mass=0.0015, t_end=4.5, settle_time=0.15, overlap_every=20)
 DEMO_GEOMETRY = dict(feeder_length=0.14, container_length=0.05, container_width=0.10)
 
 # Validation (paper section 4.1): mass leaving the belt for three feeder amplitudes with
