@@ -24,6 +24,12 @@ if(cases_launcher AND cases_python3)
   set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input
                        PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}")
   set_tests_properties(cases_tiny_scene PROPERTIES TIMEOUT 300)
+  if(TARGET sorter-liggghts)
+    # The hook points with the project's fixes: crossings and separation records appear.
+    add_test(NAME cases_tiny_scene_hooks
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-tiny-scene ${CMAKE_CURRENT_BINARY_DIR}/tiny-scene-hooks --hooks)
+    set_tests_properties(cases_tiny_scene_hooks PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+  endif()
   set_tests_properties(cases_drop_restitution cases_bad_input PROPERTIES TIMEOUT 120)
 else()
   message(STATUS "cases: no liggghts or /usr/bin/python3 found, scene tests skipped")
