@@ -34,7 +34,7 @@ run() {
         simpleFoam > log.simpleFoam 2>&1
     fi
     grep -o 'ExecutionTime = [0-9.]* s  ClockTime = [0-9.]* s' log.simpleFoam | tail -1 |
-        awk -v name="$1" -v it="$iterations" '{printf "%-22s clock %.3f s/it  cpu %.3f s/it\n", name, $6 / it, $3 / it}'
+        awk -v name="$1" -v it="$iterations" '{printf "%-22s clock %.3f s/it  cpu %.3f s/it\n", name, $7 / it, $3 / it}'
     cd - > /dev/null
 }
 
