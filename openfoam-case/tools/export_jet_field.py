@@ -159,7 +159,6 @@ class Mesh:
             raise ExportError("%s: cell %d has %d faces; the export needs hexahedra (6 faces)"
                               % (mesh_dir, bad, faces_per_cell[bad]))
         self.lo, self.hi = lo, hi
-        self.volume = np.prod(hi - lo, axis=1)
         self.bounds = (points.min(axis=0), points.max(axis=0))
 
 
@@ -199,14 +198,14 @@ def solution_time(case, requested):
     return solved[-1][1]
 
 
-def _read_table(path_pattern_dir, file_name):
+def read_function_object_table(object_dir, file_name):
     """Rows of a function object's .dat file over all its start-time directories."""
-    if not os.path.isdir(path_pattern_dir):
+    if not os.path.isdir(object_dir):
         raise ExportError("%s: missing; the case must run the solverInfo and centreline "
-                          "function objects of system/controlDict" % path_pattern_dir)
+                          "function objects of system/controlDict" % object_dir)
     rows, header = [], None
-    for _, start in _time_dirs(path_pattern_dir):
-        path = os.path.join(path_pattern_dir, start, file_name)
+    for _, start in _time_dirs(object_dir):
+        path = os.path.join(object_dir, start, file_name)
         if not os.path.isfile(path):
             continue
         for line in _read_text(path).splitlines():
@@ -218,13 +217,13 @@ def _read_table(path_pattern_dir, file_name):
             if line.strip():
                 rows.append((path, line))
     if not rows:
-        raise ExportError("%s/*/%s: no data rows" % (path_pattern_dir, file_name))
+        raise ExportError("%s/*/%s: no data rows" % (object_dir, file_name))
     return header, rows
 
 
 def final_residuals(case):
     """Initial residual of each field in the last iteration, and that iteration."""
-    header, rows = _read_table(os.path.join(case, "postProcessing", "solverInfo"), "solverInfo.dat")
+    header, rows = read_function_object_table(os.path.join(case, "postProcessing", "solverInfo"), "solverInfo.dat")
     if header is None:
         raise ExportError("%s/postProcessing/solverInfo: no '# Time ...' header line" % case)
     path, line = rows[-1]
@@ -243,7 +242,7 @@ def final_residuals(case):
 def probe_drift(case, window):
     """Largest change of |U| at the centreline probes over the last window iterations,
     relative to each probe's final |U|; and the probes' final |U|."""
-    _, rows = _read_table(os.path.join(case, "postProcessing", "centreline"), "U")
+    _, rows = read_function_object_table(os.path.join(case, "postProcessing", "centreline"), "U")
     times, mags = [], []
     for path, line in rows:
         parts = line.replace("(", " ").replace(")", " ").split()

@@ -70,7 +70,7 @@ class Solution:
         return self.mesh.lo[cut, :2], self.mesh.hi[cut, :2], self.U[cut]
 
     def inlet_flow(self):
-        rows = export._read_table(os.path.join(self.case, "postProcessing", "inletFlow"), "surfaceFieldValue.dat")[1]
+        rows = export.read_function_object_table(os.path.join(self.case, "postProcessing", "inletFlow"), "surfaceFieldValue.dat")[1]
         return abs(float(rows[-1][1].split()[1]))
 
 
@@ -277,7 +277,7 @@ def main(argv=None):
     # Residual histories.
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for sol in sols:
-        header, rows = export._read_table(os.path.join(sol.case, "postProcessing", "solverInfo"), "solverInfo.dat")
+        header, rows = export.read_function_object_table(os.path.join(sol.case, "postProcessing", "solverInfo"), "solverInfo.dat")
         data = [line.split() for _, line in rows]
         it = np.array([float(r[0]) for r in data])
         for name, cols in (("U", ("Ux_initial", "Uy_initial", "Uz_initial")), ("p", ("p_initial",))):
