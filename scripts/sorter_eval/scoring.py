@@ -138,11 +138,13 @@ class SortingQuality:
     blue: int
     red_rejected: int
     blue_rejected: int
-    unaccounted: int  # bodies in neither compartment (still on the machine at the end)
+    red_lost: int       # red bodies that left the simulation box uncaught (blown out of it)
+    blue_lost: int
+    in_machine: int     # bodies still on the machine at the end of the run
 
     @property
     def correctly_ejected(self):
-        """% of red (reject-class) particles in the reject compartment."""
+        """% of the caught red (reject-class) particles in the reject compartment."""
         return 100.0 * self.red_rejected / self.red if self.red else float("nan")
 
     @property
@@ -152,16 +154,19 @@ class SortingQuality:
 
 
 def sorting_quality(separation_path, reject_color=1):
-    red = blue = red_rejected = blue_rejected = unaccounted = 0
+    """Counts by colour and compartment of a sorter/separation CSV. Bodies that left the box
+    without being caught ("lost": a strong jet can blow a particle out of the simulated
+    volume) are counted apart, not guessed into a compartment."""
+    counts = {}
     for row in read_table(separation_path, SEPARATION_COLUMNS):
         compartment = row["compartment"]
-        if compartment not in ("accept", "reject"):
-            unaccounted += 1
-            continue
-        is_red = int(row["color"]) == reject_color
-        rejected = compartment == "reject"
-        red += is_red
-        blue += not is_red
-        red_rejected += is_red and rejected
-        blue_rejected += (not is_red) and rejected
-    return SortingQuality(red, blue, red_rejected, blue_rejected, unaccounted)
+        if compartment not in ("accept", "reject", "lost", "machine"):
+            raise InputError(f"{separation_path}:{row['_line']}: expected compartment accept, reject, lost or machine, "
+                             f"found '{compartment}'")
+        key = ("red" if int(row["color"]) == reject_color else "blue", compartment)
+        counts[key] = counts.get(key, 0) + 1
+    n = lambda colour, *where: sum(counts.get((colour, w), 0) for w in where)  # noqa: E731
+    return SortingQuality(red=n("red", "accept", "reject"), blue=n("blue", "accept", "reject"),
+                          red_rejected=n("red", "reject"), blue_rejected=n("blue", "reject"),
+                          red_lost=n("red", "lost"), blue_lost=n("blue", "lost"),
+                          in_machine=n("red", "machine") + n("blue", "machine"))

@@ -34,7 +34,10 @@ SEPARATION = """id,color,mass,compartment,ejected
 3,0,2.7e-5,reject,1
 4,0,2.7e-5,accept,0
 5,0,2.7e-5,accept,0
-6,0,2.7e-5,none,0
+6,0,2.7e-5,machine,0
+7,1,2.7e-5,lost,0
+8,0,2.7e-5,lost,0
+9,0,2.7e-5,lost,0
 """
 
 
@@ -90,9 +93,14 @@ class Scoring(unittest.TestCase):
 
     def test_sorting_quality(self):
         q = scoring.sorting_quality(write(self.tmp.name, "s.csv", SEPARATION))
-        self.assertEqual((q.red, q.blue, q.unaccounted), (2, 3, 1))
+        self.assertEqual((q.red, q.blue, q.in_machine, q.red_lost, q.blue_lost), (2, 3, 1, 1, 2))
         self.assertAlmostEqual(q.correctly_ejected, 50.0)
         self.assertAlmostEqual(q.falsely_ejected, 100.0 / 3)
+
+    def test_unknown_compartment_is_an_error(self):
+        bad = write(self.tmp.name, "s.csv", SEPARATION.replace("5,0,2.7e-5,accept,0", "5,0,2.7e-5,bin,0"))
+        with self.assertRaisesRegex(InputError, r"s\.csv:6: expected compartment accept, reject, lost or machine, found 'bin'"):
+            scoring.sorting_quality(bad)
 
     def test_bad_input_names_file_and_line(self):
         bad = write(self.tmp.name, "bad.csv", CROSSINGS.replace("1.08,", "soon,"))
