@@ -3,3 +3,6 @@
 add_test(NAME evaluate_scripts COMMAND /usr/bin/python3 -m unittest -v test_evaluate
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(evaluate_scripts PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME run_study_script COMMAND /usr/bin/python3 -m unittest -v test_run_study
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(run_study_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""scripts/run-study: the chain of runs per case and seed, and its refusal of bad input."""
+import os
+import subprocess
+import unittest
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+STUDY = os.path.join(TOP, "scripts", "run-study")
+
+
+def run(*args):
+    return subprocess.run(["/usr/bin/python3", STUDY, *args], capture_output=True, text=True)
+
+
+class RunStudy(unittest.TestCase):
+    def test_each_seed_is_one_chain_in_order(self):
+        r = run("base", "maize", "--seeds", "2", "--models", "tracking", "linescan", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = r.stdout.splitlines()
+        self.assertEqual(len(lines), 2 * 2 * 5)  # cases x seeds x (truth, replay, accuracy, 2 models)
+        first = lines[:5]
+        self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --model none"))
+        self.assertIn("replay /r/base/1/frames --predictions /r/base/1/tracker-replay.csv", first[1])
+        self.assertIn("accuracy --crossings /r/base/1/crossings.csv", first[2])
+        self.assertTrue(first[3].endswith("--model tracking") and first[4].endswith("--model linescan"))
+        self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --model none"))
+        self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --model none"))
+
+    def test_default_is_the_whole_table_2_with_three_seeds(self):
+        r = run("--dry-run", "--results", "/r")
+        truth_runs = [line for line in r.stdout.splitlines() if line.endswith("--model none")]
+        self.assertEqual(len(truth_runs), 11 * 3)
+
+    def test_bad_input_is_refused_before_anything_runs(self):
+        r = run("nonsense", "--dry-run")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("unknown case nonsense", r.stderr)
+        r = run("base", "--seeds", "0", "--dry-run")
+        self.assertIn("--seeds and --jobs expect a whole number >= 1", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
