@@ -120,9 +120,9 @@ void BodyAccess::add_clumps(bool with_spheres) {
 void BodyAccess::add_plain_spheres(bool with_spheres) {
   Atom *atom = lmp_->atom;
   const int nlocal = atom->nlocal;
-  const std::size_t first = bodies_.size();
-  std::size_t n = first;
-  bodies_.resize(first + static_cast<std::size_t>(nlocal));  // written in place: this runs every step
+  // bodies_ keeps its capacity across update() calls, so appending reallocates nothing after the
+  // first step; resizing to nlocal instead would clear one record per clump sphere every step.
+  bodies_.reserve(bodies_.size() + static_cast<std::size_t>(nlocal));
   sphere_index_.reserve(sphere_index_.size() + static_cast<std::size_t>(nlocal));
   sphere_offset_.reserve(sphere_offset_.size() + static_cast<std::size_t>(nlocal));
   // When a clump leaves the box, fix multisphere removes the body at once and flags its other
@@ -131,7 +131,8 @@ void BodyAccess::add_plain_spheres(bool with_spheres) {
   for (int i = 0; i < nlocal; ++i) {
     if (multisphere_ && multisphere_->belongs_to(i) >= 0) continue;
     if (doomed && doomed->vector_atom && doomed->vector_atom[i] != 0.0) continue;
-    BodyState &b = bodies_[n++];
+    bodies_.emplace_back();
+    BodyState &b = bodies_.back();
     b.tag = atom->tag[i];
     b.clump = false;
     b.ms_index = -1;
@@ -150,7 +151,6 @@ void BodyAccess::add_plain_spheres(bool with_spheres) {
     sphere_index_.push_back(i);
     sphere_offset_.push_back(static_cast<int>(sphere_index_.size()));
   }
-  bodies_.resize(n);
 }
 
 int ColourClasses::parse(LAMMPS *lmp, const char *fix_style, int narg, char **arg, int iarg) {
