@@ -10,7 +10,9 @@ Parts (one STL each, so that each gets its own wall material and motion):
   belt        flat belt x in [-L - overlap, 0], moves with surface_vel
   belt_walls  side walls along the belt
   nozzle_bar  the bar's body below the flight path (only once placed, and on request)
-  separation  splitter plate and the reject compartment's end wall (only once placed)
+  separation  splitter plate between the accept and reject compartments (only once placed)
+  hood        end wall, side walls and roof over the compartments, lined with a damping mat
+              (wall type 5; only with the separation container)
 """
 import math
 from dataclasses import dataclass, asdict
@@ -175,9 +177,15 @@ def parts(layout):
                            + _rect_yz(bx0, -w - 0.01, w + 0.01, bz0, bz1)
                            + _rect_yz(bx1, -w - 0.01, w + 0.01, bz0, bz1))
     if L.splitter_x is not None:
-        d = L.domain
-        p["separation"] = (_rect_yz(L.splitter_x, d[2] + 0.005, d[3] - 0.005, L.floor_z, L.splitter_z)
-                           + _rect_yz(d[1] - 0.02, d[2] + 0.005, d[3] - 0.005, L.floor_z, 0.05))
+        # The splitter plate, and the hood over both compartments (end wall, side walls, roof):
+        # bodies the jets throw high or sideways fall back into the separation container
+        # instead of leaving the simulated volume. The hood is its own part for its lining.
+        x_end, y0, y1 = L.domain[1] - 0.02, L.domain[2] + 0.005, L.domain[3] - 0.005
+        z0, z1 = L.floor_z, L.domain[5] - 0.005
+        p["separation"] = _rect_yz(L.splitter_x, y0, y1, z0, L.splitter_z)
+        p["hood"] = (_rect_yz(x_end, y0, y1, z0, z1)
+                     + _rect_x(0.0, x_end, y0, y0, z0, z1) + _rect_x(0.0, x_end, y1, y1, z0, z1)
+                     + _rect_x(0.0, x_end, y0, y1, z1, z1))
     return {k: _subdivide(v, MAX_EDGE) for k, v in p.items()}
 
 

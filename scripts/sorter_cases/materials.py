@@ -22,9 +22,17 @@ TABLE1 = {
 # 0.492 -> 0.429 at 1e-5 s). Each material uses the largest of 1e-5, 5e-6, 2.5e-6 s at
 # which every pair of Table 1 comes out within 5 %.
 
-# Atom types: the colour classes of the particles and the two wall materials.
-TYPE_BLUE, TYPE_RED, TYPE_STEEL, TYPE_BELT = 1, 2, 3, 4
-N_TYPES = 4
+# Atom types: the colour classes of the particles and the three wall materials.
+TYPE_BLUE, TYPE_RED, TYPE_STEEL, TYPE_BELT, TYPE_HOOD = 1, 2, 3, 4, 5
+N_TYPES = 5
+
+# The hood over the separation container is lined with a damping mat (not in Table 1: the
+# paper does not describe the hood). Bodies the jets throw at several m/s must come to rest
+# in the reject compartment instead of bouncing back over the splitter, as in a real hood
+# with rubber curtains: restitution 0.1, the steel's friction and the material's rolling
+# friction. The drop test (in.drop, pair hood) realises 0.047 for peppercorns at their 1e-5 s,
+# 0.085 for maize (5e-6 s), 0.088 for coffee (2.5e-6 s), at 1.2 and 10 m/s alike.
+HOOD_RESTITUTION = 0.1
 
 # Volume-based (= mass-based, one density per material) size distribution: five sizes,
 # given as the ratio of each class's volume-equivalent diameter to the material's

@@ -29,6 +29,10 @@ if(cases_launcher AND cases_python3)
     add_test(NAME cases_tiny_scene_hooks
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-tiny-scene ${CMAKE_CURRENT_BINARY_DIR}/tiny-scene-hooks --hooks)
     set_tests_properties(cases_tiny_scene_hooks PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+    # Deflected bodies end in the reject compartment under the hood, none leaves the volume.
+    add_test(NAME cases_hood
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hood-test ${CMAKE_CURRENT_BINARY_DIR}/hood)
+    set_tests_properties(cases_hood PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
   endif()
   set_tests_properties(cases_drop_restitution cases_bad_input PROPERTIES TIMEOUT 120)
 else()
