@@ -94,7 +94,7 @@ class Layout:
     @property
     def domain(self):
         top = self.feeder_z + 2.2 * self.container_height + 0.02
-        return (self.feeder_x0 - 0.02, 0.40, -0.12, 0.12, self.floor_z - 0.01, top)
+        return (self.feeder_x0 - 0.02, 0.60, -0.12, 0.12, self.floor_z - 0.01, top)
 
     def variables(self):
         """Numbers the input script needs, as LIGGGHTS variables."""
