@@ -36,7 +36,16 @@ class RunStudy(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("unknown case nonsense", r.stderr)
         r = run("base", "--seeds", "0", "--dry-run")
-        self.assertIn("--seeds and --jobs expect a whole number >= 1", r.stderr)
+        self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
+        r = run("base", "--np", "0", "--dry-run")
+        self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
+
+    def test_every_run_of_a_chain_gets_the_same_ranks(self):
+        r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
+        runs = [line for line in r.stdout.splitlines() if "run-case" in line]
+        self.assertEqual(len(runs), 2)
+        for line in runs:
+            self.assertIn("run-case base --seed 1 --results /r --np 2 --model", line)
 
 
 if __name__ == "__main__":
