@@ -7,6 +7,8 @@ the table lists each column's base value in its middle row, the only reading tha
 text: peppercorns are the base material (section 3.2) and 200 Hz is the frame rate of the
 real table-sort setup (section 4.6); the rows are otherwise unsorted: 0.45, 0.30, 0.6 m).
 """
+from .materials import TABLE1
+
 BASE = dict(material="peppercorns", belt_length=0.30, valve_duration=0.005,
             window_length=0.10, frame_rate=200, amplitude=0.278e-3)
 
@@ -30,6 +32,12 @@ VARIATIONS = {
 DEMO = dict(batch_mass=0.0015, t_end=4.5, settle_time=0.15, overlap_every=20)
 DEMO_GEOMETRY = dict(feeder_length=0.14, container_length=0.05, container_width=0.10)
 
+# The reduced study: each Table 2 variation on the demo's machine and with the demo's number
+# of bodies (about 55: 1.5 g of peppercorns, 14.5 g of maize, 5 g of coffee), as
+# demo-<variation>; "demo" itself is the reduced base case. Runs stop once the machine is
+# empty, so the longer t_end only lets the slower variations (0.6 m belt, coffee) finish.
+REDUCED_T_END = 6.0
+
 # Validation (paper section 4.1): mass leaving the belt for three feeder amplitudes with
 # 100 g of peppercorns, no nozzle bar and no separation container.
 MASSFLOW_AMPLITUDES = {"a1": 0.402e-3, "a2": 0.278e-3, "a3": 0.236e-3}
@@ -42,6 +50,11 @@ def case_settings(name):
         return v, {}, True
     if name == "demo":
         return dict(BASE, **DEMO), dict(DEMO_GEOMETRY), True
+    if name.startswith("demo-") and name[5:] in VARIATIONS and name != "demo-base":
+        v = dict(BASE, **VARIATIONS[name[5:]])
+        scale = TABLE1[v["material"]]["mass_g"] / TABLE1["peppercorns"]["mass_g"]
+        v.update(DEMO, batch_mass=round(DEMO["batch_mass"] * scale, 6), t_end=REDUCED_T_END)
+        return v, dict(DEMO_GEOMETRY), True
     if name.startswith("preliminary-"):
         # preliminary-<belt length>-<material>: no separation, flight paths recorded.
         _, length, material = name.split("-", 2)
@@ -56,6 +69,11 @@ def case_settings(name):
     raise KeyError(name)
 
 
+def reduced_cases():
+    """The reduced study: the demo and each Table 2 variation at the demo's size."""
+    return ["demo"] + [f"demo-{v}" for v in VARIATIONS if v != "base"]
+
+
 def case_names():
-    return (list(VARIATIONS) + ["demo"] + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
+    return (list(VARIATIONS) + reduced_cases() + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
             + ["preliminary-<L>-<material>"])

@@ -40,6 +40,18 @@ class RunStudy(unittest.TestCase):
         r = run("base", "--np", "0", "--dry-run")
         self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
 
+    def test_reduced_study_is_every_variation_at_the_demo_size(self):
+        r = run("--reduced", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        truth = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines() if line.endswith("--model none")]
+        self.assertEqual(truth[0], "demo")
+        self.assertEqual(len(truth), 11)  # the demo (reduced base case) and the ten variations
+        self.assertIn("demo-belt-0.60", truth)
+        self.assertIn("demo-coffee", truth)
+        r = run("--reduced", "base", "--dry-run")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("give either cases or --reduced", r.stderr)
+
     def test_every_run_of_a_chain_gets_the_same_ranks(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
