@@ -2,6 +2,7 @@
 """scripts/run-study: the chain of runs per case and seed, and its refusal of bad input."""
 import os
 import subprocess
+import tempfile
 import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -51,6 +52,30 @@ class RunStudy(unittest.TestCase):
         r = run("--reduced", "base", "--dry-run")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("give either cases or --reduced", r.stderr)
+
+    def test_summary_overview_is_computed_from_the_result_files(self):
+        with tempfile.TemporaryDirectory() as results:
+            accuracy = os.path.join(results, "demo", "1", "accuracy")
+            os.makedirs(accuracy)
+            with open(os.path.join(accuracy, "deviations.csv"), "w") as f:
+                f.write("model,id,time_ms,y_mm\n")
+                for i, t in enumerate([1, 2, 3, 4, 5]):  # quartiles 2 and 4: IQR 2
+                    f.write(f"line scan,{i},{t},0\n")
+                for i, t in enumerate([0, 0, 1, 1]):  # quartiles 0 and 1: IQR 1
+                    f.write(f"tracking,{i},{t},0\n")
+            sorting = os.path.join(results, "demo-tracking", "1")
+            os.makedirs(sorting)
+            with open(os.path.join(sorting, "separation.csv"), "w") as f:
+                f.write("id,color,compartment\n")
+                rows = [(1, "reject")] * 3 + [(1, "accept"), (1, "lost")] + [(0, "reject")] + [(0, "accept")] * 3
+                for i, (colour, where) in enumerate(rows):
+                    f.write(f"{i},{colour},{where}\n")
+            r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            overview = r.stdout.split("## Overview", 1)[1]
+            row = next(line for line in overview.splitlines() if line.startswith("| demo | 1 |"))
+            # IQRs line scan, tracking, ideal CV (none); 3 of 4 caught red ejected, 1 of 4 blue.
+            self.assertEqual(row, "| demo | 1 | 2.000 | 1.000 | - | 75.0 | 25.0 |")
 
     def test_every_run_of_a_chain_gets_the_same_ranks(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
