@@ -170,3 +170,20 @@ def sorting_quality(separation_path, reject_color=1):
                           red_rejected=n("red", "reject"), blue_rejected=n("blue", "reject"),
                           red_lost=n("red", "lost"), blue_lost=n("blue", "lost"),
                           in_machine=n("red", "machine") + n("blue", "machine"))
+
+
+def sorting_report(paths, qualities):
+    """The markdown table of `evaluate sorting`: one row per run (seed), then the mean and
+    the standard deviation over the runs."""
+    lines = ["| run | red caught | blue caught | correctly ejected [%] | falsely ejected [%] | red / blue lost | still on machine |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for path, q in zip(paths, qualities):
+        lines.append(f"| {path} | {q.red} | {q.blue} | {q.correctly_ejected:.1f} | {q.falsely_ejected:.1f} | "
+                     f"{q.red_lost} / {q.blue_lost} | {q.in_machine} |")
+    correct = np.array([q.correctly_ejected for q in qualities])
+    false = np.array([q.falsely_ejected for q in qualities])
+    spread = (lambda a: f"{a.mean():.1f} ± {a.std(ddof=1):.1f}") if len(qualities) > 1 else (lambda a: f"{a.mean():.1f}")
+    lines.append(f"| mean ± sd over {len(qualities)} | | | {spread(correct)} | {spread(false)} | | |")
+    lines.append("\nShares are of the particles caught in a compartment; \"lost\" ones left the simulated volume "
+                 "uncaught (blown out of it by a jet, or off the machine) and are listed apart.")
+    return "\n".join(lines) + "\n"

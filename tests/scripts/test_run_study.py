@@ -77,6 +77,23 @@ class RunStudy(unittest.TestCase):
             # IQRs line scan, tracking, ideal CV (none); 3 of 4 caught red ejected, 1 of 4 blue.
             self.assertEqual(row, "| demo | 1 | 2.000 | 1.000 | - | 75.0 | 25.0 |")
 
+    def test_a_bad_separation_file_spoils_only_its_own_table(self):
+        with tempfile.TemporaryDirectory() as results:
+            for model, compartment in (("tracking", "reject"), ("linescan", "nowhere")):
+                sorting = os.path.join(results, f"demo-{model}", "1")
+                os.makedirs(sorting)
+                with open(os.path.join(sorting, "separation.csv"), "w") as f:
+                    f.write(f"id,color,compartment\n0,1,reject\n1,1,{compartment}\n")
+            r = run("demo", "--seeds", "1", "--models", "tracking", "linescan", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            tracking = r.stdout.split("## demo, tracking", 1)[1].split("## ", 1)[0]
+            self.assertIn("| 2 | 0 | 100.0 |", tracking)  # both red caught, both ejected
+            self.assertTrue(os.path.exists(os.path.join(results, "demo-tracking", "sorting.md")))
+            linescan = r.stdout.split("## demo, linescan", 1)[1]
+            self.assertIn("evaluation failed", linescan)
+            self.assertIn("demo-linescan/1/separation.csv:3: expected compartment accept, reject, lost or machine", linescan)
+            self.assertFalse(os.path.exists(os.path.join(results, "demo-linescan", "sorting.md")))
+
     def test_every_run_of_a_chain_gets_the_same_ranks(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
