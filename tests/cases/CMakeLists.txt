@@ -21,7 +21,10 @@ if(cases_launcher AND cases_python3)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-drop-test ${CMAKE_CURRENT_BINARY_DIR}/drop)
   add_test(NAME cases_bad_input
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-bad-input ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
-  set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input
+  # A run stopped with SIGTERM keeps its records and says "interrupted" in run.json.
+  add_test(NAME cases_run_interrupted
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-interrupt-test ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+  set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input cases_run_interrupted
                        PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}")
   set_tests_properties(cases_tiny_scene PROPERTIES TIMEOUT 300)
   if(TARGET sorter-liggghts)
@@ -34,7 +37,7 @@ if(cases_launcher AND cases_python3)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hood-test ${CMAKE_CURRENT_BINARY_DIR}/hood)
     set_tests_properties(cases_hood PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
   endif()
-  set_tests_properties(cases_drop_restitution cases_bad_input PROPERTIES TIMEOUT 120)
+  set_tests_properties(cases_drop_restitution cases_bad_input cases_run_interrupted PROPERTIES TIMEOUT 120)
 else()
   message(STATUS "cases: no liggghts or /usr/bin/python3 found, scene tests skipped")
 endif()

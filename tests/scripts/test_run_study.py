@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """scripts/run-study: the chain of runs per case and seed, and its refusal of bad input."""
+import json
 import os
 import subprocess
 import tempfile
@@ -70,12 +71,21 @@ class RunStudy(unittest.TestCase):
                 rows = [(1, "reject")] * 3 + [(1, "accept"), (1, "lost")] + [(0, "reject")] + [(0, "accept")] * 3
                 for i, (colour, where) in enumerate(rows):
                     f.write(f"{i},{colour},{where}\n")
-            r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
-            self.assertEqual(r.returncode, 0, r.stderr)
-            overview = r.stdout.split("## Overview", 1)[1]
-            row = next(line for line in overview.splitlines() if line.startswith("| demo | 1 |"))
+            def summary_with(status):
+                with open(os.path.join(sorting, "run.json"), "w") as f:
+                    json.dump({"status": status, "wall_time_s": None, "cpu_time_s": None, "returncode": None}, f)
+                r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                overview = r.stdout.split("## Overview", 1)[1]
+                return r.stdout, next(line for line in overview.splitlines() if line.startswith("| demo | 1 |"))
+            _, row = summary_with("finished")
             # IQRs line scan, tracking, ideal CV (none); 3 of 4 caught red ejected, 1 of 4 blue.
             self.assertEqual(row, "| demo | 1 | 2.000 | 1.000 | - | 75.0 | 25.0 |")
+            # A run killed on the way (run.json still "running") is scored as far as it got, and marked.
+            out, row = summary_with("running")
+            self.assertEqual(row, "| demo | 1 | 2.000 | 1.000 | - | 75.0 (partial) | 25.0 (partial) |")
+            self.assertIn("## demo, tracking: sorting over 1 of 1 seeds (1 not finished: partial records)", out)
+            self.assertIn("| demo-tracking | 1 | running | - | - |", out)
 
     def test_a_bad_separation_file_spoils_only_its_own_table(self):
         with tempfile.TemporaryDirectory() as results:
