@@ -30,9 +30,16 @@ N_TYPES = 5
 # paper does not describe the hood). Bodies the jets throw at several m/s must come to rest
 # in the reject compartment instead of bouncing back over the splitter, as in a real hood
 # with rubber curtains: restitution 0.1, the steel's friction and the material's rolling
-# friction. The drop test (in.drop, pair hood) realises 0.047 for peppercorns at their 1e-5 s,
-# 0.085 for maize (5e-6 s), 0.088 for coffee (2.5e-6 s), at 1.2 and 10 m/s alike.
+# friction, and the Young's modulus of soft rubber (1 to 10 MPa). Soft matters: a
+# heavily damped contact as stiff as the particles' is not resolved at the scenes' steps
+# when a clump strikes it off-centre (its rotation lowers the mass at the contact): at
+# 16 m/s a quarter of the peppercorns struck it and came back faster than they arrived, 5
+# of 20 thrown back out of the hood (docs/cases.md, "The hood's lining"; test
+# cases_hood_impact). At 7 MPa the contact lasts long enough, and the outcome agrees with
+# one at a ten times finer step. The drop test (in.drop, pair hood) checks the head-on
+# restitution.
 HOOD_RESTITUTION = 0.1
+HOOD_YOUNGS_MODULUS = 7e6  # Pa
 
 # Volume-based (= mass-based, one density per material) size distribution: five sizes,
 # given as the ratio of each class's volume-equivalent diameter to the material's

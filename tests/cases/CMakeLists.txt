@@ -21,10 +21,13 @@ if(cases_launcher AND cases_python3)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-drop-test ${CMAKE_CURRENT_BINARY_DIR}/drop)
   add_test(NAME cases_bad_input
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-bad-input ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
+  # Bodies thrown against the hood's lining at 16 m/s: the scene step resolves the contact.
+  add_test(NAME cases_hood_impact
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hood-impact-test ${CMAKE_CURRENT_BINARY_DIR}/hood-impact)
   # A run stopped with SIGTERM keeps its records and says "interrupted" in run.json.
   add_test(NAME cases_run_interrupted
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-interrupt-test ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
-  set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input cases_run_interrupted
+  set_tests_properties(cases_tiny_scene cases_drop_restitution cases_bad_input cases_run_interrupted cases_hood_impact
                        PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}")
   set_tests_properties(cases_tiny_scene PROPERTIES TIMEOUT 300)
   if(TARGET sorter-liggghts)
@@ -37,7 +40,8 @@ if(cases_launcher AND cases_python3)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hood-test ${CMAKE_CURRENT_BINARY_DIR}/hood)
     set_tests_properties(cases_hood PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
   endif()
-  set_tests_properties(cases_drop_restitution cases_bad_input cases_run_interrupted PROPERTIES TIMEOUT 120)
+  set_tests_properties(cases_drop_restitution cases_bad_input cases_run_interrupted cases_hood_impact
+                       PROPERTIES TIMEOUT 120)
 else()
   message(STATUS "cases: no liggghts or /usr/bin/python3 found, scene tests skipped")
 endif()
