@@ -7,7 +7,7 @@ import numpy as np
 
 from .tables import InputError, read_table
 
-CROSSING_COLUMNS = ("id", "color", "dim", "plane", "direction", "t", "y", "vx", "vy")
+CROSSING_COLUMNS = ("id", "color", "dim", "plane", "direction", "t", "y", "z", "vx", "vy", "vz")
 TRACKER_COLUMNS = ("track", "color", "t_bar", "y_bar", "last_frame", "last_row")
 TRUTH_COLUMNS = ("frame", "row", "id")
 
@@ -19,17 +19,19 @@ class Crossing:
     vx: float
     vy: float
     color: int
+    z: float = 0.0
+    vz: float = 0.0
 
 
 def first_crossings(path, plane_x, tolerance=1e-9):
     """id -> the first forward (+x) crossing of the plane x = plane_x in a sorter/crossings CSV."""
     found = {}
-    for row in read_table(path, CROSSING_COLUMNS, numeric=("plane", "direction", "t", "y", "vx", "vy")):
+    for row in read_table(path, CROSSING_COLUMNS, numeric=("plane", "direction", "t", "y", "z", "vx", "vy", "vz")):
         if row["dim"] != "x" or abs(row["plane"] - plane_x) > tolerance or row["direction"] <= 0:
             continue
         body = int(row["id"])
         if body not in found or row["t"] < found[body].t:
-            found[body] = Crossing(row["t"], row["y"], row["vx"], row["vy"], int(row["color"]))
+            found[body] = Crossing(row["t"], row["y"], row["vx"], row["vy"], int(row["color"]), row["z"], row["vz"])
     return found
 
 

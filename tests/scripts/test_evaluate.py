@@ -8,6 +8,7 @@ import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
+from sorter_eval import errors  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
 from sorter_eval.tables import InputError  # noqa: E402
 
@@ -126,6 +127,132 @@ class Scoring(unittest.TestCase):
                               os.path.join(self.tmp.name, "missing.csv")], capture_output=True, text=True)
         self.assertNotEqual(run.returncode, 0)
         self.assertIn("missing.csv: cannot open", run.stderr)
+
+
+# A run's records for `evaluate errors`: five bodies, one for each class (see the test).
+ERROR_CROSSINGS = """id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz
+1,1,2,1,x,0,+1,1.0,0,0.0,0.006,1.0,0.0,0.0
+2,1,1,0,x,0,+1,2.0,0,-0.02,0.006,1.5,0.0,0.0
+3,1,1,0,x,0,+1,3.0,0,0.05,0.006,1.0,0.0,0.0
+4,1,2,1,x,0,+1,4.0,0,0.0,0.006,1.0,0.0,0.0
+"""
+ERROR_SEPARATION = """id,color,compartment
+1,1,accept
+2,0,accept
+3,0,reject
+4,1,reject
+5,1,accept
+6,0,lost
+"""
+ERROR_COMMANDS = """frame,nozzle,t_open,t_close
+10,8,1.073,1.078
+20,7,2.049,2.052
+30,12,3.080,3.085
+"""
+ERROR_GEOMETRY = """variable geo_bar_x equal 0.075
+variable geo_jet_dir_x equal 0.608063
+variable geo_jet_dir_z equal 0.793889
+variable geo_outlet_x equal 0.0628387
+variable geo_outlet_z equal -0.0423407
+"""
+
+
+class WronglySorted(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.run = self.tmp.name
+        write(self.run, "crossings.csv", ERROR_CROSSINGS)
+        write(self.run, "separation.csv", ERROR_SEPARATION)
+        write(self.run, "tracker-commands.csv", ERROR_COMMANDS)
+        os.makedirs(os.path.join(self.run, "geometry"))
+        write(os.path.join(self.run, "geometry"), "geometry.liggghts", ERROR_GEOMETRY)
+        self.jet = errors.jet_axis_from_geometry(os.path.join(self.run, "geometry", "geometry.liggghts"))
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_ballistic_crossing_of_a_horizontal_axis_is_free_fall(self):
+        # from 4.9 mm above a horizontal axis, at rest vertically: t = sqrt(2 h / g)
+        axis = errors.JetAxis(0.0, 0.0, 1.0, 0.0)
+        self.assertAlmostEqual(axis.ballistic_crossing(0.0, 0.0049, 1.0, 0.0), (2 * 0.0049 / 9.81) ** 0.5, places=12)
+        # a vertical axis 75 mm ahead is met after 75 mm of flight whatever the fall
+        self.assertAlmostEqual(errors.JetAxis(0.075, 0.0, 0.0, 1.0).ballistic_crossing(0.0, 0.0, 1.5, 0.3), 0.05)
+        # a falling path never reaches a horizontal axis 1 m above it
+        self.assertIsNone(errors.JetAxis(0.0, 1.0, 1.0, 0.0).ballistic_crossing(0.0, 0.0, 1.0, 0.0))
+
+    def test_ballistic_crossing_against_bisection(self):
+        x0, z0, vx, vz = 0.0, 0.006, 1.0, 0.2
+        t = self.jet.ballistic_crossing(x0, z0, vx, vz)
+        side = lambda s: ((x0 + vx * s - self.jet.outlet_x) * self.jet.dir_z  # noqa: E731
+                          - (z0 + vz * s - 0.5 * 9.81 * s * s - self.jet.outlet_z) * self.jet.dir_x)
+        low, high = 0.0, 0.2
+        self.assertLess(side(low) * side(high), 0.0)
+        for _ in range(60):
+            mid = 0.5 * (low + high)
+            low, high = (mid, high) if side(low) * side(mid) > 0.0 else (low, mid)
+        self.assertAlmostEqual(t, low, places=12)
+
+    def test_valves_and_openings(self):
+        bar = errors.NozzleBar()
+        self.assertEqual([bar.valve(y) for y in (-0.09, -0.09 + 3.5 * 0.01125, 0.0, 0.2, -1.0)], [0, 3, 8, 15, 0])
+        intervals = [(1.0, 1.005), (2.0, 2.005)]
+        self.assertEqual(errors.offset_to_opening(intervals, 1.002), 0.0)
+        self.assertAlmostEqual(errors.offset_to_opening(intervals, 1.01), -0.005)
+        self.assertAlmostEqual(errors.offset_to_opening(intervals, 1.99), 0.01)
+        self.assertIsNone(errors.offset_to_opening([], 1.0))
+
+    def test_each_body_in_its_class(self):
+        openings = errors.valve_openings(os.path.join(self.run, "tracker-commands.csv"))
+        found = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"),
+                                                  os.path.join(self.run, "crossings.csv"), openings, self.jet)}
+        self.assertEqual(sorted(found), [1, 2, 3, 4, 5])  # 6 was lost, not caught
+        # body 1: at the bar (x = 0.075) at t = 1.075, y = 0: valve floor(0.09 / 0.01125) = 8, open 1.073 .. 1.078
+        self.assertEqual((found[1].valve, found[1].cls, found[1].offset_ms), (8, errors.OWN_OPEN, 0.0))
+        self.assertTrue(found[1].wrong)
+        # its path at the bar: z = 0.006 - 9.81 / 2 * 0.075^2 = -0.021590625; the jet axis there:
+        # -0.0423407 + (0.075 - 0.0628387) * 0.793889 / 0.608063 = -0.0264629
+        self.assertAlmostEqual(found[1].aim_offset_mm, (-0.021590625 + 0.0264629) * 1e3, places=3)
+        # it meets the axis at t = (-b + sqrt(b^2 - 4ac)) / 2a after the belt end, a = 9.81 / 2 * 0.608063,
+        # b = 0.793889, c = -0.0628387 * 0.793889 - 0.0483407 * 0.608063: 0.077374 s, inside the opening
+        self.assertAlmostEqual(self.jet.ballistic_crossing(0.0, 0.006, 1.0, 0.0), 0.077374, places=5)
+        self.assertTrue(found[1].axis_in_opening)
+        # body 2: t = 2.05, y = -0.02 -> valve 6 (6.22), only valve 7 open then
+        self.assertEqual((found[2].valve, found[2].cls), (6, errors.NEIGHBOUR_OPEN))
+        self.assertFalse(found[2].wrong)
+        # body 3: t = 3.075, y = 0.05 -> valve 12 (12.44), which opens 5 ms later
+        self.assertEqual((found[3].valve, found[3].cls), (12, errors.OWN_NEAR))
+        self.assertAlmostEqual(found[3].offset_ms, 5.0)
+        # body 4: valve 8 closed at 1.078, 2.997 s before its crossing at 4.075; body 5 has no belt-end crossing
+        self.assertEqual(found[4].cls, errors.NONE_NEAR)
+        self.assertAlmostEqual(found[4].offset_ms, -2997.0)
+        self.assertEqual(found[5].cls, errors.NO_CROSSING)
+        text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
+        self.assertIn(f"| {errors.OWN_OPEN} | 0 | 1 | 0 | 0 |", text)
+        self.assertIn(f"| {errors.OWN_NEAR} | 0 | 0 | 1 | 0 |", text)
+        self.assertIn("| all | 1 | 2 | 1 | 1 |", text)
+
+    def test_bad_records(self):
+        bad = write(self.run, "tracker-commands.csv", ERROR_COMMANDS.replace("2.049,2.052", "2.052,2.049"))
+        with self.assertRaisesRegex(InputError, r"tracker-commands\.csv:3: expected t_close >= t_open"):
+            errors.valve_openings(bad)
+        geometry = write(self.run, "g.liggghts", "variable geo_bar_x equal 0.075\n")
+        with self.assertRaisesRegex(InputError, r"g\.liggghts: expected the jet's variables geo_outlet_x"):
+            errors.jet_axis_from_geometry(geometry)
+        empty = os.path.join(self.run, "ground-truth")
+        os.makedirs(empty)
+        with self.assertRaisesRegex(InputError, r"ground-truth: expected a valve record"):
+            errors.run_files(empty)
+
+    def test_command_line(self):
+        run = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "evaluate"), "errors", self.run],
+                             capture_output=True, text=True)
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertIn("| all | 1 | 2 | 1 | 1 |", run.stdout)
+        with open(os.path.join(self.run, "errors.csv")) as f:
+            rows = f.read().splitlines()
+        self.assertEqual(rows[0], "id,color,compartment,valve,class,offset_ms,aim_offset_mm,axis_in_opening")
+        self.assertEqual(rows[4].split(",")[:6], ["4", "red", "reject", "8", errors.NONE_NEAR, "-2997.0000"])
+        self.assertEqual(rows[5].split(",")[4:7], [errors.NO_CROSSING, "", ""])
 
 
 if __name__ == "__main__":
