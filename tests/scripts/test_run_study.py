@@ -87,6 +87,24 @@ class RunStudy(unittest.TestCase):
             self.assertIn("## demo, tracking: sorting over 1 of 1 seeds (1 not finished: partial records)", out)
             self.assertIn("| demo-tracking | 1 | running | - | - |", out)
 
+    def test_run_records_old_and_broken(self):
+        with tempfile.TemporaryDirectory() as results:
+            sorting = os.path.join(results, "demo-tracking", "1")
+            os.makedirs(sorting)
+            with open(os.path.join(sorting, "separation.csv"), "w") as f:
+                f.write("id,color,compartment\n0,1,reject\n")
+            record = os.path.join(sorting, "run.json")
+            with open(record, "w") as f:  # written before run-case kept a status: its exit code says
+                json.dump({"wall_time_s": 5.0, "cpu_time_s": 4.0, "returncode": 0}, f)
+            r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("| demo-tracking | 1 | finished | 5.0 | 4.0 |", r.stdout)
+            with open(record, "w") as f:
+                f.write('{\n "status": "runn')
+            r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn(f"run-study: error: {record}:2: expected the JSON record run-case writes", r.stderr)
+
     def test_a_bad_separation_file_spoils_only_its_own_table(self):
         with tempfile.TemporaryDirectory() as results:
             for model, compartment in (("tracking", "reject"), ("linescan", "nowhere")):
