@@ -19,12 +19,19 @@ from .tables import InputError, read_table
 
 GRAVITY = 9.81
 
-OWN_OPEN = "own valve open at the bar"
-NEIGHBOUR_OPEN = "only a neighbouring valve open at the bar"
-OWN_NEAR = "own valve open within the margin, not at the bar"
-NONE_NEAR = "no valve open near it"
-NO_CROSSING = "no forward belt-end crossing recorded"
-CLASSES = (OWN_OPEN, NEIGHBOUR_OPEN, OWN_NEAR, NONE_NEAR, NO_CROSSING)
+# Classes: the key errors.csv writes, and the line errors.md writes.
+OWN_OPEN = "own_open"
+NEIGHBOUR_OPEN = "neighbour_open"
+OWN_NEAR = "own_near"
+NONE_NEAR = "none_near"
+NO_CROSSING = "no_crossing"
+CLASSES = {
+    OWN_OPEN: "own valve open at the bar",
+    NEIGHBOUR_OPEN: "only a neighbouring valve open at the bar",
+    OWN_NEAR: "own valve open within the margin, not at the bar",
+    NONE_NEAR: "no valve open near it",
+    NO_CROSSING: "no forward belt-end crossing recorded",
+}
 
 
 @dataclass(frozen=True)
@@ -205,12 +212,12 @@ def report(diagnoses, source, margin):
     lines = [f"Valve openings around each caught body's bar crossing ({source}; margin {margin * 1e3:g} ms).", "",
              "| class | " + " | ".join(g[0] for g in GROUPS) + " |",
              "| --- |" + " --- |" * len(GROUPS)]
-    for cls in CLASSES:
+    for cls, label in CLASSES.items():
         counts = [len(members(red, rejected, cls)) for _, red, rejected in GROUPS]
         if any(counts):
-            lines.append(f"| {cls} | " + " | ".join(str(c) for c in counts) + " |")
+            lines.append(f"| {label} | " + " | ".join(str(c) for c in counts) + " |")
     lines.append("| all | " + " | ".join(str(len(members(red, rejected))) for _, red, rejected in GROUPS) + " |")
-    lines += ["", f"Bodies with their {OWN_OPEN}: the undisturbed (ballistic) path from the belt end, against the jet axis.", "",
+    lines += ["", f"Bodies with their {CLASSES[OWN_OPEN]}: the undisturbed (ballistic) path from the belt end, against the jet axis.", "",
               "| group | n | path met the axis while the valve was open | vertical offset from the axis at the bar, median abs [mm] | p10 .. p90 [mm] |",
               "| --- | --- | --- | --- | --- |"]
     for label, red, rejected in GROUPS:

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scoring against values worked out by hand (scripts/sorter_eval)."""
+import csv
 import os
 import subprocess
 import sys
@@ -227,8 +228,8 @@ class WronglySorted(unittest.TestCase):
         self.assertAlmostEqual(found[4].offset_ms, -2997.0)
         self.assertEqual(found[5].cls, errors.NO_CROSSING)
         text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
-        self.assertIn(f"| {errors.OWN_OPEN} | 0 | 1 | 0 | 0 |", text)
-        self.assertIn(f"| {errors.OWN_NEAR} | 0 | 0 | 1 | 0 |", text)
+        self.assertIn("| own valve open at the bar | 0 | 1 | 0 | 0 |", text)
+        self.assertIn("| own valve open within the margin, not at the bar | 0 | 0 | 1 | 0 |", text)
         self.assertIn("| all | 1 | 2 | 1 | 1 |", text)
 
     def test_bad_records(self):
@@ -251,8 +252,11 @@ class WronglySorted(unittest.TestCase):
         with open(os.path.join(self.run, "errors.csv")) as f:
             rows = f.read().splitlines()
         self.assertEqual(rows[0], "id,color,compartment,valve,class,offset_ms,aim_offset_mm,axis_in_opening")
-        self.assertEqual(rows[4].split(",")[:6], ["4", "red", "reject", "8", errors.NONE_NEAR, "-2997.0000"])
-        self.assertEqual(rows[5].split(",")[4:7], [errors.NO_CROSSING, "", ""])
+        parsed = list(csv.reader(rows))
+        self.assertTrue(all(len(row) == 8 for row in parsed), parsed)
+        self.assertEqual(parsed[3][:6], ["3", "blue", "reject", "12", "own_near", "5.0000"])
+        self.assertEqual(parsed[4][:6], ["4", "red", "reject", "8", "none_near", "-2997.0000"])
+        self.assertEqual(parsed[5][4:7], ["no_crossing", "", ""])
 
 
 if __name__ == "__main__":
