@@ -171,8 +171,12 @@ def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), ba
     for row in read_table(separation_path, ("id", "color", "compartment")):
         if row["compartment"] not in ("accept", "reject"):
             continue
-        body = int(row["id"])
-        red = int(row["color"]) == reject_color
+        try:
+            body, color = int(row["id"]), int(row["color"])
+        except ValueError:
+            raise InputError(f"{separation_path}:{row['_line']}: expected whole numbers in id and color, "
+                             f"found '{row['id']}', '{row['color']}'") from None
+        red = color == reject_color
         rejected = row["compartment"] == "reject"
         start = belt_end.get(body)
         if start is None or start.vx <= 0.0:

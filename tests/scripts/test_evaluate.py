@@ -239,6 +239,9 @@ class WronglySorted(unittest.TestCase):
         geometry = write(self.run, "g.liggghts", "variable geo_bar_x equal 0.075\n")
         with self.assertRaisesRegex(InputError, r"g\.liggghts: expected the jet's variables geo_outlet_x"):
             errors.jet_axis_from_geometry(geometry)
+        separation = write(self.run, "s.csv", ERROR_SEPARATION.replace("3,0,reject", "3,blue,reject"))
+        with self.assertRaisesRegex(InputError, r"s\.csv:4: expected whole numbers in id and color, found '3', 'blue'"):
+            errors.diagnose(separation, os.path.join(self.run, "crossings.csv"), {}, self.jet)
         empty = os.path.join(self.run, "ground-truth")
         os.makedirs(empty)
         with self.assertRaisesRegex(InputError, r"ground-truth: expected a valve record"):
