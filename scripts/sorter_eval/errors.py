@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .scoring import first_crossings
+from .scoring import first_crossings, ideal_cv_predictions
 from .tables import InputError, read_table
 
 GRAVITY = 9.81
@@ -163,9 +163,10 @@ class BodyDiagnosis:
 def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), bar_x=0.075,
              belt_end_x=0.0, margin=0.01, reject_color=1):
     """One BodyDiagnosis per body caught in a compartment. The bar crossing is that of the
-    undisturbed path (the one a prediction aims at; the recorded crossing is already bent
-    by the jet)."""
+    undisturbed path, straight on from the belt end (the ideal-CV model's: what a prediction
+    aims at; the recorded crossing is already bent by the jet)."""
     belt_end = first_crossings(crossings_path, belt_end_x)
+    undisturbed = ideal_cv_predictions(belt_end, bar_x, belt_end_x)
     jet_z_at_bar = jet.z_at(bar_x)
     out = []
     for row in read_table(separation_path, ("id", "color", "compartment")):
@@ -178,12 +179,12 @@ def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), ba
                              f"found '{row['id']}', '{row['color']}'") from None
         red = color == reject_color
         rejected = row["compartment"] == "reject"
-        start = belt_end.get(body)
-        if start is None or start.vx <= 0.0:
+        if body not in undisturbed:  # no forward belt-end crossing
             out.append(BodyDiagnosis(body, red, rejected, -1, NO_CROSSING, float("nan"), float("nan"), False))
             continue
-        flight = (bar_x - belt_end_x) / start.vx
-        t_bar, y_bar = start.t + flight, start.y + start.vy * flight
+        start = belt_end[body]
+        t_bar, y_bar = undisturbed[body]
+        flight = t_bar - start.t
         valve = bar.valve(y_bar)
         own = openings.get(valve, [])
         offset = offset_to_opening(own, t_bar)

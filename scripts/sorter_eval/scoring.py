@@ -19,8 +19,8 @@ class Crossing:
     vx: float
     vy: float
     color: int
-    z: float = 0.0
-    vz: float = 0.0
+    z: float
+    vz: float
 
 
 def first_crossings(path, plane_x, tolerance=1e-9):
