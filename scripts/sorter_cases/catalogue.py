@@ -69,9 +69,36 @@ def case_settings(name):
     raise KeyError(name)
 
 
+def reduced_name(variation):
+    """A Table 2 case's name in the reduced study: demo for the base case, else demo-<variation>."""
+    return "demo" if variation == "base" else f"demo-{variation}"
+
+
 def reduced_cases():
     """The reduced study: the demo and each Table 2 variation at the demo's size."""
-    return ["demo"] + [f"demo-{v}" for v in VARIATIONS if v != "base"]
+    return [reduced_name(v) for v in VARIATIONS]
+
+
+# The paper's figures 14 to 21 compare the sorting over one parameter of Table 2 at a time:
+# the parameter, its axis label and how a level is written.
+FACTORS = {"belt_length": ("belt length", lambda v: f"{v:.2f} m"),
+           "valve_duration": ("valve opening", lambda v: f"{v * 1e3:g} ms"),
+           "material": ("particle type", str),
+           "window_length": ("detection window", lambda v: f"{v:.2f} m"),
+           "frame_rate": ("frame rate", lambda v: f"{v:g} Hz")}
+
+
+def table2_factors(reduced=False):
+    """[(variable, axis label, [(case, level text), ...])] for each parameter Table 2 varies,
+    with the base case among its levels, in increasing order (materials in Table 1's order).
+    reduced: the reduced study's cases (demo, demo-<variation>) instead."""
+    factors = []
+    for variable, (label, text) in FACTORS.items():
+        value = lambda name: dict(BASE, **VARIATIONS[name])[variable]  # noqa: E731
+        rank = (lambda name: list(TABLE1).index(value(name))) if variable == "material" else value
+        names = sorted((name for name, changed in VARIATIONS.items() if not changed or variable in changed), key=rank)
+        factors.append((variable, label, [(reduced_name(n) if reduced else n, text(value(n))) for n in names]))
+    return factors
 
 
 def case_names():

@@ -3,11 +3,14 @@
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 STUDY = os.path.join(TOP, "scripts", "run-study")
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+from sorter_cases.catalogue import table2_factors  # noqa: E402
 
 
 def run(*args):
@@ -121,6 +124,34 @@ class RunStudy(unittest.TestCase):
             self.assertIn("evaluation failed", linescan)
             self.assertIn("demo-linescan/1/separation.csv:3: expected compartment accept, reject, lost or machine", linescan)
             self.assertFalse(os.path.exists(os.path.join(results, "demo-linescan", "sorting.md")))
+
+    def test_figures_group_table_2_one_parameter_at_a_time(self):
+        # Table 2 of the paper, each parameter's levels with the base case among them.
+        expected = {"belt_length": [("base", "0.30 m"), ("belt-0.45", "0.45 m"), ("belt-0.60", "0.60 m")],
+                    "valve_duration": [("valve-2.5ms", "2.5 ms"), ("base", "5 ms"), ("valve-10ms", "10 ms")],
+                    "material": [("base", "peppercorns"), ("maize", "maize"), ("coffee", "coffee")],
+                    "window_length": [("window-0.05", "0.05 m"), ("base", "0.10 m"), ("window-0.15", "0.15 m")],
+                    "frame_rate": [("rate-100", "100 Hz"), ("base", "200 Hz"), ("rate-300", "300 Hz")]}
+        self.assertEqual({variable: levels for variable, _, levels in table2_factors()}, expected)
+        reduced = {variable: [case for case, _ in levels] for variable, _, levels in table2_factors(reduced=True)}
+        self.assertEqual(reduced["material"], ["demo", "demo-maize", "demo-coffee"])
+
+        def sorting_run(results, case, seed, rows):
+            folder = os.path.join(results, f"{case}-tracking", str(seed))
+            os.makedirs(folder)
+            with open(os.path.join(folder, "separation.csv"), "w") as f:
+                f.write("id,color,compartment\n" + "".join(f"{i},1,{c}\n" for i, c in enumerate(rows)))
+        with tempfile.TemporaryDirectory() as results:
+            sorting_run(results, "demo", 1, ["reject", "accept"])
+            r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("(sorting-demo.png)", r.stdout)  # the base case alone: no parameter varied
+            self.assertTrue(os.path.getsize(os.path.join(results, "sorting-demo.png")) > 0)
+            sorting_run(results, "demo-belt-0.60", 1, ["reject"])
+            r = run("--reduced", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            figures = [line for line in r.stdout.splitlines() if line.startswith("![")]
+            self.assertEqual(figures, ["![sorting over the belt length](sorting-demo-belt_length.png)"])
 
     def test_every_run_of_a_chain_gets_the_same_ranks(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
