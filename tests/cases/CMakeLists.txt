@@ -39,6 +39,12 @@ if(cases_launcher AND cases_python3)
     add_test(NAME cases_hood
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-hood-test ${CMAKE_CURRENT_BINARY_DIR}/hood)
     set_tests_properties(cases_hood PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+    # Runs sharing a fork continue the run that made it (run-case --fork), on 1 and 2 ranks.
+    add_test(NAME cases_fork COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fork-test ${CMAKE_CURRENT_BINARY_DIR}/fork)
+    add_test(NAME cases_fork_np2
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fork-test ${CMAKE_CURRENT_BINARY_DIR}/fork-np2 --np 2)
+    set_tests_properties(cases_fork cases_fork_np2 PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+    set_tests_properties(cases_fork_np2 PROPERTIES PROCESSORS 2)
   endif()
   set_tests_properties(cases_drop_restitution cases_bad_input cases_run_interrupted cases_hood_impact
                        PROPERTIES TIMEOUT 120)

@@ -24,12 +24,20 @@ class RunStudy(unittest.TestCase):
         lines = r.stdout.splitlines()
         self.assertEqual(len(lines), 2 * 2 * 5)  # cases x seeds x (truth, replay, accuracy, 2 models)
         first = lines[:5]
-        self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --model none"))
+        self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
         self.assertIn("replay /r/base/1/frames --predictions /r/base/1/tracker-replay.csv", first[1])
         self.assertIn("accuracy --crossings /r/base/1/crossings.csv", first[2])
         self.assertTrue(first[3].endswith("--model tracking") and first[4].endswith("--model linescan"))
-        self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --model none"))
-        self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --model none"))
+        self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --fork --model none"))
+        self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --fork --model none"))
+
+    def test_a_chain_shares_its_fork_unless_told_not_to(self):
+        r = run("base", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        runs = [line for line in r.stdout.splitlines() if "run-case" in line]
+        self.assertEqual(len(runs), 2)
+        self.assertTrue(all("--fork" in line for line in runs))
+        r = run("base", "--seeds", "1", "--models", "tracking", "--no-fork", "--dry-run", "--results", "/r")
+        self.assertFalse(any("--fork" in line for line in r.stdout.splitlines()))
 
     def test_default_is_the_whole_table_2_with_three_seeds(self):
         r = run("--dry-run", "--results", "/r")
@@ -158,7 +166,7 @@ class RunStudy(unittest.TestCase):
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
         self.assertEqual(len(runs), 2)
         for line in runs:
-            self.assertIn("run-case base --seed 1 --results /r --np 2 --model", line)
+            self.assertIn("run-case base --seed 1 --results /r --np 2 --fork --model", line)
 
 
 if __name__ == "__main__":
