@@ -18,6 +18,17 @@ def arguments(description):
     return parser
 
 
+def run_scenes(description, scenes):
+    """The entry point of a check script: runs the scene named by --scene, one of `scenes`
+    ({name: function(args)}), on --np ranks, and prints PASS when it returns."""
+    parser = arguments(description)
+    parser.add_argument("--scene", choices=sorted(scenes), required=True)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args()
+    scenes[args.scene](args)
+    print("PASS")
+
+
 def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False):
     """Copies the input and `files` (relative to scene_dir, or absolute) into workdir/run_name and runs
     the launcher there.

@@ -51,19 +51,11 @@ def check_bad_input(args):
                            (("extra", "unknown keyword 'extra'"),), variables={"style": "sorter/clock"})
 
 
-def main():
-    parser = sr.arguments(__doc__)
-    parser.add_argument("--scene", choices=("restart", "bad_input"), required=True)
-    parser.add_argument("--np", type=int, default=1)
-    args = parser.parse_args()
-    if args.scene == "bad_input":
-        check_bad_input(args)
-    else:
-        # Atom IDs follow the ranks' share of the lattice, so runs on 1 and 2 ranks are
-        # compared with free fall, not with each other.
-        check_restart(*run_example(args, "np%d" % args.np, args.np))
-    print("PASS")
+def check_example(args):
+    # Atom IDs follow the ranks' share of the lattice, so runs on 1 and 2 ranks are compared
+    # with free fall, not with each other.
+    check_restart(*run_example(args, "np%d" % args.np, args.np))
 
 
 if __name__ == "__main__":
-    main()
+    sr.run_scenes(__doc__, {"restart": check_example, "bad_input": check_bad_input})

@@ -96,21 +96,13 @@ def check_bad_input(args):
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/predict", BAD_ARGUMENTS, files=("malformed.csv",))
 
 
-def main():
-    parser = sr.arguments(__doc__)
-    parser.add_argument("--scene", choices=("example", "bad_input"), required=True)
-    parser.add_argument("--np", type=int, default=1)
-    args = parser.parse_args()
-    if args.scene == "bad_input":
-        check_bad_input(args)
-    else:
-        run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",))
-        check_predictions(run_dir)
-        if args.np > 1:
-            sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: sr.run_scene(
-                args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))[0])
-    print("PASS")
+def check_example(args):
+    run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",))
+    check_predictions(run_dir)
+    if args.np > 1:
+        sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: sr.run_scene(
+            args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))[0])
 
 
 if __name__ == "__main__":
-    main()
+    sr.run_scenes(__doc__, {"example": check_example, "bad_input": check_bad_input})

@@ -114,20 +114,12 @@ def check_bad_input(args):
                            BAD_ARGUMENTS, variables={"style": "sorter/separation"})
 
 
-def main():
-    parser = sr.arguments(__doc__)
-    parser.add_argument("--scene", choices=("sorting", "bad_input"), required=True)
-    parser.add_argument("--np", type=int, default=1)
-    args = parser.parse_args()
-    if args.scene == "bad_input":
-        check_bad_input(args)
-    else:
-        run_dir = run_sort(args, "np%d" % args.np, args.np)
-        check_sort(run_dir)
-        if args.np > 1:
-            sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: run_sort(args, "np1", 1))
-    print("PASS")
+def check_sorting(args):
+    run_dir = run_sort(args, "np%d" % args.np, args.np)
+    check_sort(run_dir)
+    if args.np > 1:
+        sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: run_sort(args, "np1", 1))
 
 
 if __name__ == "__main__":
-    main()
+    sr.run_scenes(__doc__, {"sorting": check_sorting, "bad_input": check_bad_input})
