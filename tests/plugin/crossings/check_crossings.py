@@ -149,17 +149,8 @@ def check_clump_records(run_dir, bodies):
           ", ".join("type %d %.4g kg" % (t, 1000.0 * union_volume(s)) for t, s in CLUMP_TEMPLATES.items()))
 
 
-def main():
-    parser = sr.arguments(__doc__)
-    parser.add_argument("--scene", choices=sorted(SCENES) + ["bad_input"], required=True)
-    parser.add_argument("--np", type=int, default=1)
-    args = parser.parse_args()
-    if args.scene == "bad_input":
-        check_bad_input(args)
-        print("PASS")
-        return
+def check_scene(args):
     scene_dir, input_name, files, count, planes = SCENES[args.scene]
-
     run_dir, _ = sr.run_scene(args, scene_dir, input_name, "np%d" % args.np, np=args.np, files=files)
     csv_path = os.path.join(run_dir, "crossings.csv")
     bodies = crossings_by_body(sr.read_csv(csv_path), planes)
@@ -172,12 +163,10 @@ def main():
     if args.scene == "belt_clumps":
         check_clump_records(run_dir, bodies)
         outputs += ("predictions.csv", "separation.csv")
-
     if args.np > 1:
         sr.compare_with_serial(args, run_dir, outputs, lambda: sr.run_scene(
             args, scene_dir, input_name, "np1", np=1, files=files)[0])
-    print("PASS")
 
 
 if __name__ == "__main__":
-    main()
+    sr.run_scenes(__doc__, dict({name: check_scene for name in SCENES}, bad_input=check_bad_input))

@@ -254,23 +254,7 @@ def bad_input(args):
     print("defined after fix multisphere -> %s" % errors[0])
 
 
-def main():
-    parser = sr.arguments(__doc__)
-    scenes = sorted(SPHERE_CASES) + sorted(CLUMP_CASES) + ["valve_timing", "parallel", "bad_input"]
-    parser.add_argument("--scene", choices=scenes, required=True)
-    args = parser.parse_args()
-    if args.scene in SPHERE_CASES:
-        relax_sphere(args, args.scene)
-    elif args.scene in CLUMP_CASES:
-        relax_clump(args, args.scene)
-    elif args.scene == "valve_timing":
-        valve_timing(args)
-    elif args.scene == "parallel":
-        parallel(args)
-    else:
-        bad_input(args)
-    print("PASS")
-
-
 if __name__ == "__main__":
-    main()
+    scenes = {name: lambda args: relax_sphere(args, args.scene) for name in SPHERE_CASES}
+    scenes.update({name: lambda args: relax_clump(args, args.scene) for name in CLUMP_CASES})
+    sr.run_scenes(__doc__, dict(scenes, valve_timing=valve_timing, parallel=parallel, bad_input=bad_input))
