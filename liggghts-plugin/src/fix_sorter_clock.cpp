@@ -41,7 +41,7 @@ void FixSorterClock::restart(char *buf) {
   double time;
   std::memcpy(&time, buf, sizeof(time));
   if (!std::isfinite(time) || time < 0.0) {
-    error->all(FLERR, (std::string("fix ") + kStyle + ": the restart file's time " + std::to_string(time) +
+    error->all(FLERR, (std::string("Fix ") + kStyle + ": the restart file's time " + std::to_string(time) +
                        " s is not a time: the file is damaged").c_str());
   }
   update->atime = time;
