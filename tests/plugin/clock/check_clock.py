@@ -21,10 +21,6 @@ EXAMPLE = os.path.join(HERE, "..", "..", "..", "liggghts-plugin", "examples", "c
 G, LAYERS = 9.81, (0.05, 0.07)
 
 
-def run_example(args, name, np):
-    return sr.run_scene(args, EXAMPLE, "in.clock", name, np=np)
-
-
 def check_restart(run_dir, screen):
     stamps = {when: (int(step), float(t)) for when, step, t in
               re.findall(r"sorter/clock example: (before the restart|after the restart|at the end): step (\d+), t = (\S+) s",
@@ -54,7 +50,7 @@ def check_bad_input(args):
 def check_example(args):
     # Atom IDs follow the ranks' share of the lattice, so runs on 1 and 2 ranks are compared
     # with free fall, not with each other.
-    check_restart(*run_example(args, "np%d" % args.np, args.np))
+    check_restart(*sr.run_scene(args, EXAMPLE, "in.clock", "np%d" % args.np, np=args.np))
 
 
 if __name__ == "__main__":
