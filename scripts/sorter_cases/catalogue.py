@@ -101,6 +101,38 @@ def table2_factors(reduced=False):
     return factors
 
 
+# in.sorter variables nothing reads before the first body reaches the camera window: the
+# valves' opening time and the camera's frame rate (its frame 0 after a fork is placed on the
+# run's own frame times). Runs that differ only in these, in where they write and when they
+# stop can share one fork (scripts/run-case --fork).
+AFTER_WINDOW_VARIABLES = ("valve_duration", "frame_rate")
+
+
+def same_setting(a, b):
+    """Whether two values of one in.sorter variable are the same setting ("0.10" and 0.1 are)."""
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return str(a) == str(b)
+
+
+def fork_home(variables, geometry, separation, ignore=()):
+    """(case, window length) of the first named case whose fork serves a run with these
+    settings, or None: the same settings but for AFTER_WINDOW_VARIABLES and ignore, and a
+    camera window at least as long (a state with every sphere upstream of a window is
+    upstream of any shorter one). Table 2's valve, frame-rate and 0.05 m window variations
+    thus share the base case's fork, the reduced study's share the demo's."""
+    skip = set(AFTER_WINDOW_VARIABLES) | set(ignore) | {"window_length"}
+    for name in list(VARIATIONS) + reduced_cases():
+        theirs, their_geometry, their_separation = case_settings(name)
+        keys = (set(theirs) | set(variables)) - skip
+        if (their_geometry == geometry and their_separation == separation
+                and all(same_setting(theirs.get(k), variables.get(k)) for k in keys)
+                and float(theirs["window_length"]) >= float(variables["window_length"])):
+            return name, theirs["window_length"]
+    return None
+
+
 def case_names():
     return (list(VARIATIONS) + reduced_cases() + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
             + ["preliminary-<L>-<material>"])

@@ -98,6 +98,17 @@ class RunStudy(unittest.TestCase):
             self.assertIn("## demo, tracking: sorting over 1 of 1 seeds (1 not finished: partial records)", out)
             self.assertIn("| demo-tracking | 1 | running | - | - |", out)
 
+    def test_summary_lists_a_shared_fork_once(self):
+        with tempfile.TemporaryDirectory() as results:
+            fork = os.path.join(results, "base-fork", "1")
+            os.makedirs(fork)
+            with open(os.path.join(fork, "run.json"), "w") as f:
+                json.dump({"status": "finished", "wall_time_s": 9.0, "cpu_time_s": 8.0, "returncode": 0}, f)
+            r = run("valve-2.5ms", "rate-100", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.count("| base-fork | 1 | finished | 9.0 | 8.0 |"), 1)
+            self.assertNotIn("valve-2.5ms-fork", r.stdout)
+
     def test_run_records_old_and_broken(self):
         with tempfile.TemporaryDirectory() as results:
             sorting = os.path.join(results, "demo-tracking", "1")

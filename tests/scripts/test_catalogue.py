@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""scripts/sorter_cases/catalogue.py: which named case's fork serves a run (fork_home)."""
+import os
+import sys
+import unittest
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+from sorter_cases.catalogue import case_settings, fork_home  # noqa: E402
+
+
+def home_of(case, **overrides):
+    variables, geometry, separation = case_settings(case)
+    variables.update(overrides)
+    return fork_home(variables, geometry, separation, ignore=("t_end",))
+
+
+class ForkHome(unittest.TestCase):
+    def test_table_2_variations_after_the_window_share_the_base_fork(self):
+        # Valve opening and frame rate act only once a body is in the window; a state with
+        # every sphere upstream of the 0.10 m window is upstream of the 0.05 m one too.
+        for case in ("base", "valve-2.5ms", "valve-10ms", "rate-100", "rate-300", "window-0.05"):
+            self.assertEqual(home_of(case), ("base", 0.10), case)
+
+    def test_variations_before_the_window_have_their_own(self):
+        for case in ("belt-0.45", "belt-0.60", "maize", "coffee", "window-0.15"):
+            self.assertEqual(home_of(case)[0], case)
+        self.assertEqual(home_of("window-0.15")[1], 0.15)
+
+    def test_the_reduced_study_shares_the_demo_fork_despite_its_longer_t_end(self):
+        for case in ("demo", "demo-valve-10ms", "demo-rate-300", "demo-window-0.05"):
+            self.assertEqual(home_of(case), ("demo", 0.10), case)
+        self.assertEqual(home_of("demo-belt-0.45")[0], "demo-belt-0.45")
+
+    def test_overrides_compare_as_settings(self):
+        # --var values are strings: "0.10" is the base window, "0.0050" its valve time.
+        self.assertEqual(home_of("valve-10ms", window_length="0.10", valve_duration="0.0050"), ("base", 0.10))
+        self.assertEqual(home_of("base", window_length="0.12"), ("window-0.15", 0.15))
+        # A feeder amplitude or batch no named case has: no named home (the run's own case).
+        self.assertIsNone(home_of("base", amplitude="0.0003"))
+        self.assertIsNone(home_of("base", batch_mass="0.01"))
+        self.assertIsNone(home_of("base", window_length="0.2"))
+
+    def test_geometry_and_separation_count(self):
+        variables, geometry, separation = case_settings("demo")
+        self.assertIsNone(fork_home(variables, dict(geometry, feeder_length=0.2), separation, ignore=("t_end",)))
+        variables, geometry, _ = case_settings("base")
+        self.assertIsNone(fork_home(variables, geometry, False))
+
+
+if __name__ == "__main__":
+    unittest.main()
