@@ -25,7 +25,7 @@ function(sorter_scene_pair prefix script)
   sorter_scene_test(${prefix}.np1 ${script} ${ARGN} --np 1)
   set_tests_properties(${prefix}.np1 PROPERTIES FIXTURES_SETUP ${prefix}.serial)
   sorter_scene_test(${prefix}.np2 ${script} ${ARGN} --np 2 --serial-dir ${CMAKE_CURRENT_BINARY_DIR}/${prefix}.np1/np1)
-  set_tests_properties(${prefix}.np2 PROPERTIES FIXTURES_REQUIRED ${prefix}.serial)
+  set_tests_properties(${prefix}.np2 PROPERTIES FIXTURES_REQUIRED ${prefix}.serial PROCESSORS 2)
 endfunction()
 
 file(GLOB _plugin_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -45,9 +45,10 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
     env = dict(os.environ)
     if np > 1:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
-        # Yielding while waiting keeps two ranks from spinning against each other on a busy machine.
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
-                   OMPI_MCA_mpi_yield_when_idle="1")
+        # No mpi_yield_when_idle: Open MPI yields by itself when there are more ranks than cores,
+        # and a rank that yields while it waits for the other at every step gives its core to
+        # other work for a time slice each time (a 1 s test took 230 s beside two simulation runs).
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
     # errors="replace": LIGGGHTS-PUBLIC 3.8.0 adds a "tip of the day" to one error in ten, from freed
     # memory in Debian's build (Error::all), so the screen output is not always valid UTF-8.
     result = subprocess.run(command, cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,

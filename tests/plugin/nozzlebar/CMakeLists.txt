@@ -13,3 +13,4 @@ foreach(scene relax_sphere relax_sphere_stiff relax_clump relax_clump_stiff valv
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/${scene})
   set_tests_properties(${name} PROPERTIES LABELS "plugin;scene" TIMEOUT 120)
 endforeach()
+set_tests_properties(plugin.nozzlebar.parallel PROPERTIES PROCESSORS 2)
