@@ -101,11 +101,19 @@ def table2_factors(reduced=False):
     return factors
 
 
-# in.sorter variables nothing reads before the first body reaches the camera window: the
-# valves' opening time and the camera's frame rate (its frame 0 after a fork is placed on the
-# run's own frame times). Runs that differ only in these, in where they write and when they
-# stop can share one fork (scripts/run-case --fork).
+# in.sorter variables that may differ between the runs sharing one fork (scripts/run-case
+# --fork): where they write, when they stop and the fork mode itself; and what nothing reads
+# before the first body reaches the camera window, the valves' opening time and the camera's
+# frame rate (its frame 0 after a fork is placed on the run's own frame times). The camera
+# window is compared apart: a fork serves windows up to its own.
+PER_RUN_VARIABLES = ("out_dir", "geometry_dir", "t_end", "fork", "fork_file")
 AFTER_WINDOW_VARIABLES = ("valve_duration", "frame_rate")
+
+
+def fork_shared(name):
+    """Whether in.sorter variable `name` must be the same setting in a run and its fork."""
+    return (name not in PER_RUN_VARIABLES + AFTER_WINDOW_VARIABLES + ("window_length",)
+            and not name.startswith("hook_"))
 
 
 def same_setting(a, b):
@@ -116,16 +124,14 @@ def same_setting(a, b):
         return str(a) == str(b)
 
 
-def fork_home(variables, geometry, separation, ignore=()):
+def fork_home(variables, geometry, separation):
     """(case, window length) of the first named case whose fork serves a run with these
-    settings, or None: the same settings but for AFTER_WINDOW_VARIABLES and ignore, and a
-    camera window at least as long (a state with every sphere upstream of a window is
+    settings, or None: the same fork_shared settings, and a camera window at least as long (a state with every sphere upstream of a window is
     upstream of any shorter one). Table 2's valve, frame-rate and 0.05 m window variations
     thus share the base case's fork, the reduced study's share the demo's."""
-    skip = set(AFTER_WINDOW_VARIABLES) | set(ignore) | {"window_length"}
     for name in list(VARIATIONS) + reduced_cases():
         theirs, their_geometry, their_separation = case_settings(name)
-        keys = (set(theirs) | set(variables)) - skip
+        keys = filter(fork_shared, set(theirs) | set(variables))
         if (their_geometry == geometry and their_separation == separation
                 and all(same_setting(theirs.get(k), variables.get(k)) for k in keys)
                 and float(theirs["window_length"]) >= float(variables["window_length"])):

@@ -12,7 +12,7 @@ from sorter_cases.catalogue import case_settings, fork_home  # noqa: E402
 def home_of(case, **overrides):
     variables, geometry, separation = case_settings(case)
     variables.update(overrides)
-    return fork_home(variables, geometry, separation, ignore=("t_end",))
+    return fork_home(variables, geometry, separation)
 
 
 class ForkHome(unittest.TestCase):
@@ -43,7 +43,7 @@ class ForkHome(unittest.TestCase):
 
     def test_geometry_and_separation_count(self):
         variables, geometry, separation = case_settings("demo")
-        self.assertIsNone(fork_home(variables, dict(geometry, feeder_length=0.2), separation, ignore=("t_end",)))
+        self.assertIsNone(fork_home(variables, dict(geometry, feeder_length=0.2), separation))
         variables, geometry, _ = case_settings("base")
         self.assertIsNone(fork_home(variables, geometry, False))
 
