@@ -38,7 +38,7 @@ def run(args, variant, repeat, steps):
     env = dict(os.environ)
     if args.np > 1:
         command = [args.mpiexec, "-np", str(args.np), "--allow-run-as-root"] + command
-        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_mpi_yield_when_idle="1")
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = subprocess.run(["nice"] + command, cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          timeout=3600)
