@@ -16,6 +16,14 @@ TABLE1 = {
                    mu_pp=0.3, mu_pw_sorter=0.337, mu_pw_belt=0.357,
                    mu_roll=0.00004, batch_g=200.0, dt=2.5e-6),
 }
+
+
+def batch_mass_kg(variables):
+    """The batch of a run's in.sorter variables: batch_mass, or the material's batch (50 g or
+    200 g) when it is 0 or not set, as in.sorter reads it."""
+    return float(variables.get("batch_mass", 0) or 0) or TABLE1[variables["material"]]["batch_g"] * 1e-3
+
+
 # Time steps: the paper's 1e-5 s resolves each contact in about 7 steps (t_c = pi delta / v_c
 # for the 0.5 % overlap at v_c). The explicit integration then loses restitution on strongly
 # damped contacts (drop test, docs/cases.md: maize-steel 0.349 -> 0.267, coffee-steel

@@ -9,3 +9,6 @@ set_tests_properties(run_study_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTH
 add_test(NAME catalogue_script COMMAND /usr/bin/python3 -m unittest -v test_catalogue
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(catalogue_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME massflow_script COMMAND /usr/bin/python3 -m unittest -v test_massflow
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(massflow_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
