@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Cost of the record fixes sorter/crossings, sorter/predict and sorter/separation (a benchmark,
+r"""Cost of the record fixes sorter/crossings, sorter/predict and sorter/separation (a benchmark,
 not a test).
 
 Runs in.bench in three variants, interleaved and repeated (the machine is shared and noisy):
