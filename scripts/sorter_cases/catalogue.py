@@ -126,9 +126,10 @@ def same_setting(a, b):
 
 def fork_home(variables, geometry, separation):
     """(case, window length) of the first named case whose fork serves a run with these
-    settings, or None: the same fork_shared settings, and a camera window at least as long (a state with every sphere upstream of a window is
-    upstream of any shorter one). Table 2's valve, frame-rate and 0.05 m window variations
-    thus share the base case's fork, the reduced study's share the demo's."""
+    settings, or None: the same fork_shared settings, and a camera window at least as long
+    (a state with every sphere upstream of a window is upstream of any shorter one). Table
+    2's valve, frame-rate and 0.05 m window variations thus share the base case's fork, the
+    reduced study's share the demo's."""
     for name in list(VARIATIONS) + reduced_cases():
         theirs, their_geometry, their_separation = case_settings(name)
         keys = filter(fork_shared, set(theirs) | set(variables))
