@@ -129,6 +129,10 @@ def table2_factors(reduced=False):
 # window is compared apart: a fork serves windows up to its own.
 PER_RUN_VARIABLES = ("out_dir", "geometry_dir", "t_end", "fork", "fork_file")
 AFTER_WINDOW_VARIABLES = ("valve_duration", "frame_rate")
+# in.sorter variables run-case gives every run of a packing, whatever its case: the seeds and
+# where the input lives. No named case sets them, so fork_home leaves them out; run-case's
+# refusal compares them with the fork's record.
+PACKING_VARIABLES = ("seed", "dist_seed", "case_dir")
 
 
 def fork_shared(name):
@@ -153,7 +157,7 @@ def fork_home(variables, geometry, separation):
     reduced study's share the demo's."""
     for name in list(VARIATIONS) + reduced_cases():
         theirs, their_geometry, their_separation = case_settings(name)
-        keys = filter(fork_shared, set(theirs) | set(variables))
+        keys = [k for k in set(theirs) | set(variables) if fork_shared(k) and k not in PACKING_VARIABLES]
         if (their_geometry == geometry and their_separation == separation
                 and all(same_setting(theirs.get(k), variables.get(k)) for k in keys)
                 and float(theirs["window_length"]) >= float(variables["window_length"])):

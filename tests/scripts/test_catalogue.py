@@ -11,8 +11,9 @@ from sorter_cases.catalogue import case_settings, fork_home, hook_variables  # n
 
 
 def home_of(case, **overrides):
+    """fork_home of a case's run as run-case asks it: with the packing's seeds and input folder."""
     variables, geometry, separation = case_settings(case)
-    variables.update(overrides)
+    variables.update(seed=15485917, dist_seed=32452883, case_dir="/work/cases/sorter", **overrides)
     return fork_home(variables, geometry, separation)
 
 
