@@ -2,7 +2,9 @@
 """scripts/sorter_cases/catalogue.py: which named case's fork serves a run (fork_home), which hooks a run
 switches on (hook_variables)."""
 import os
+import subprocess
 import sys
+import tempfile
 import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -48,6 +50,21 @@ class ForkHome(unittest.TestCase):
         self.assertIsNone(fork_home(variables, dict(geometry, feeder_length=0.2), separation))
         variables, geometry, _ = case_settings("base")
         self.assertIsNone(fork_home(variables, geometry, False))
+
+
+class RunCaseForkFolder(unittest.TestCase):
+    # run-case itself, with the variables it adds to every run (run-case --check-only --fork).
+    def fork_of(self, case, results):
+        r = subprocess.run([os.path.join(TOP, "scripts", "run-case"), case, "--seed", "2", "--fork", "--check-only",
+                            "--launcher", "sorter-liggghts", "--results", results],
+                           capture_output=True, text=True, check=True)
+        return r.stdout.strip().rsplit(" ", 1)[-1]
+
+    def test_variations_after_the_window_continue_from_the_base_fork(self):
+        with tempfile.TemporaryDirectory() as results:
+            for case in ("valve-10ms", "rate-100", "window-0.05"):
+                self.assertEqual(self.fork_of(case, results), os.path.join(results, "base-fork", "2"), case)
+            self.assertEqual(self.fork_of("window-0.15", results), os.path.join(results, "window-0.15-fork", "2"))
 
 
 class Hooks(unittest.TestCase):
