@@ -11,6 +11,7 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_eval import errors  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
+from sorter_eval import window  # noqa: E402
 from sorter_eval.tables import InputError  # noqa: E402
 
 CROSSINGS = """id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz
@@ -264,3 +265,71 @@ class WronglySorted(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+# Camera truth for `evaluate window`: body 1 at constant velocity in four frames, body 2 whose
+# velocity jumps between its second and third frame, body 3 seen once, body 4 seen in frames
+# 2 and 4 (not consecutive: no step). x values lie inside the 10 mm bands, away from edges.
+WINDOW_TRUTH = """frame,row,id,x,y,vx,vy
+0,0,1,-0.035,0,1.0,0
+0,1,3,-0.035,0.02,0.5,-0.2
+1,0,1,-0.033,0,1.0,0
+2,0,1,-0.025,0,1.0,0
+2,1,4,-0.025,0.04,0.9,0
+3,0,1,-0.023,0,1.0,0
+4,0,4,-0.015,0.04,0.7,0
+5,0,2,-0.015,-0.02,0.8,0.1
+6,0,2,-0.013,-0.02,0.8,0.1
+7,0,2,-0.005,-0.03,1.0,-0.1
+"""
+
+
+class WindowMotion(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.truth = write(self.tmp.name, "truth.csv", WINDOW_TRUTH)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_bands_and_changes_against_hand_values(self):
+        m = window.window_motion(self.truth, 0.01)
+        # Band by band: the detections' vx (population sd) and |vy|, worked out by hand.
+        expected = [(-0.04, 3, (1 + 1 + 0.5) / 3, (1 / 18) ** 0.5, 0.2 / 3),
+                    (-0.03, 3, (1 + 1 + 0.9) / 3, (0.02 / 9) ** 0.5, 0.0),
+                    (-0.02, 3, (0.8 + 0.8 + 0.7) / 3, (0.02 / 9) ** 0.5, 0.2 / 3),
+                    (-0.01, 1, 1.0, 0.0, 0.1)]
+        self.assertEqual(len(m.bands), len(expected))
+        for band, (x_low, n, vx, sd, vy) in zip(m.bands, expected):
+            self.assertAlmostEqual(band.x_low, x_low, places=12)
+            self.assertEqual(band.detections, n)
+            self.assertAlmostEqual(band.mean_vx, vx, places=12)
+            self.assertAlmostEqual(band.sd_vx, sd, places=12)
+            self.assertAlmostEqual(band.mean_abs_vy, vy, places=12)
+        self.assertEqual(m.bodies, 3)                       # body 3 was seen once
+        self.assertEqual(sorted(m.dvx.round(12)), [-0.2, 0.0, 0.2])
+        self.assertEqual(sorted(m.dvy.round(12)), [-0.2, 0.0, 0.0])
+        self.assertEqual((m.changed_steps, m.steps), (1, 5))
+
+    def test_bad_input(self):
+        bad = write(self.tmp.name, "bad.csv", WINDOW_TRUTH.replace("0.7,0", "fast,0"))
+        with self.assertRaisesRegex(InputError, r"bad.csv:8: expected a number in column vx, found 'fast'"):
+            window.window_motion(bad)
+        empty = write(self.tmp.name, "empty.csv", "frame,row,id,x,y,vx,vy\n")
+        with self.assertRaisesRegex(InputError, "no detections"):
+            window.window_motion(empty)
+        with self.assertRaisesRegex(InputError, "band width must be positive"):
+            window.window_motion(self.truth, 0.0)
+
+    def test_command_line(self):
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", self.truth, "--out", self.tmp.name],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.tmp.name, "window.md")) as f:
+            text = f.read()
+        self.assertIn("| -0.040 | 3 | 0.8333 | 0.2357 | 0.0667 |", text)
+        self.assertIn("Velocity changed between consecutive frames in 1 of 5 steps (20.0 %).", text)
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", os.path.join(self.tmp.name, "none.csv")],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("none.csv: cannot open", r.stderr)
