@@ -329,7 +329,7 @@ class WindowMotion(unittest.TestCase):
             text = f.read()
         self.assertIn("| -0.040 | 3 | 0.8333 | 0.2357 | 0.0667 |", text)
         self.assertIn("Velocity changed between consecutive frames in 1 of 5 steps (20.0 %).", text)
-        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", os.path.join(self.tmp.name, "none.csv")],
-                           capture_output=True, text=True)
+        missing = os.path.join(self.tmp.name, "none.csv")
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", missing], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("none.csv: cannot open", r.stderr)
