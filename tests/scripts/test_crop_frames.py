@@ -1,0 +1,110 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""scripts/crop-frames: a shorter window and a lower frame rate from recorded frames, checked
+against frames and truth lines written out by hand."""
+import os
+import subprocess
+import tempfile
+import unittest
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CROP = os.path.join(TOP, "scripts", "crop-frames")
+
+# Four frames at 200 Hz; body 7 crosses x = -0.05 between frames 1 and 2, body 8 is always
+# downstream of it, body 9 (5-column lines, with extents) only in frame 3.
+FRAMES = {
+    0: "frame 0\ntime 1.000000000\ncount 2\n-0.0700000 0.0100000 1\n-0.0200000 -0.0300000 0\n",
+    1: "frame 1\ntime 1.005000000\ncount 2\n-0.0200000 -0.0300000 0\n-0.0550000 0.0100000 1\n",
+    2: "frame 2\ntime 1.010000000\ncount 2\n-0.0450000 0.0100000 1\n-0.0100000 -0.0300000 0\n",
+    3: "frame 3\ntime 1.015000000\ncount 3\n-0.0050000 -0.0300000 0\n-0.0900000 0.0500000 0 0.0040 0.0040\n"
+       "-0.0350000 0.0100000 1\n",
+}
+TRUTH = """frame,row,id,x,y,vx,vy
+0,0,7,-0.0700000,0.0100000,3.0,0
+0,1,8,-0.0200000,-0.0300000,1.0,0
+1,0,8,-0.0200000,-0.0300000,0.0,0
+1,1,7,-0.0550000,0.0100000,3.0,0
+2,0,7,-0.0450000,0.0100000,2.0,0
+2,1,8,-0.0100000,-0.0300000,2.0,0
+3,0,8,-0.0050000,-0.0300000,1.0,0
+3,1,9,-0.0900000,0.0500000,1.0,0.1
+3,2,7,-0.0350000,0.0100000,2.0,0
+"""
+
+
+class CropFrames(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.frames = os.path.join(self.tmp.name, "frames")
+        os.makedirs(self.frames)
+        for k, text in FRAMES.items():
+            self.write(os.path.join(self.frames, f"frame_{k:08d}.txt"), text)
+        self.write(os.path.join(self.frames, "end"), "end\n")
+        self.truth = self.write(os.path.join(self.tmp.name, "truth.csv"), TRUTH)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    @staticmethod
+    def write(path, text):
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    @staticmethod
+    def read(path):
+        with open(path) as f:
+            return f.read()
+
+    def crop(self, name, *options):
+        out = os.path.join(self.tmp.name, name)
+        return out, subprocess.run([CROP, self.frames, self.truth, out, *options], capture_output=True, text=True)
+
+    def test_shorter_window(self):
+        out, r = self.crop("short", "--x-min", "-0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("4 frames, 6 detections", r.stdout)
+        self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000000.txt")),
+                         "frame 0\ntime 1.000000000\ncount 1\n-0.0200000 -0.0300000 0\n")
+        self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000003.txt")),
+                         "frame 3\ntime 1.015000000\ncount 2\n-0.0050000 -0.0300000 0\n-0.0350000 0.0100000 1\n")
+        self.assertEqual(self.read(os.path.join(out, "truth.csv")),
+                         "frame,row,id,x,y,vx,vy\n0,0,8,-0.0200000,-0.0300000,1.0,0\n1,0,8,-0.0200000,-0.0300000,0.0,0\n"
+                         "2,0,7,-0.0450000,0.0100000,2.0,0\n2,1,8,-0.0100000,-0.0300000,2.0,0\n"
+                         "3,0,8,-0.0050000,-0.0300000,1.0,0\n3,1,7,-0.0350000,0.0100000,2.0,0\n")
+        self.assertEqual(self.read(os.path.join(out, "frames", "end")), "end\n")
+
+    def test_lower_rate_from_either_phase(self):
+        out, r = self.crop("every2", "--every", "2", "--first", "1")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(sorted(os.listdir(os.path.join(out, "frames"))),
+                         ["end", "frame_00000000.txt", "frame_00000001.txt"])
+        self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000001.txt")),
+                         "frame 1\ntime 1.015000000\ncount 3\n-0.0050000 -0.0300000 0\n"
+                         "-0.0900000 0.0500000 0 0.0040 0.0040\n-0.0350000 0.0100000 1\n")
+        self.assertEqual(self.read(os.path.join(out, "truth.csv")),
+                         "frame,row,id,x,y,vx,vy\n0,0,8,-0.0200000,-0.0300000,0.0,0\n0,1,7,-0.0550000,0.0100000,3.0,0\n"
+                         "1,0,8,-0.0050000,-0.0300000,1.0,0\n1,1,9,-0.0900000,0.0500000,1.0,0.1\n"
+                         "1,2,7,-0.0350000,0.0100000,2.0,0\n")
+
+    def test_bad_input_names_file_and_line(self):
+        self.write(os.path.join(self.frames, "frame_00000002.txt"), FRAMES[2].replace("count 2", "count 3"))
+        _, r = self.crop("bad-count")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("frame_00000002.txt:3: count 3, but the frame has 2 detection lines", r.stderr)
+        self.write(os.path.join(self.frames, "frame_00000002.txt"), FRAMES[2].replace("-0.0450000 0.0100000 1", "x 1"))
+        _, r = self.crop("bad-line")
+        self.assertIn("frame_00000002.txt:4: expected x y colour [extent_x extent_y], found 'x 1'", r.stderr)
+        self.write(os.path.join(self.frames, "frame_00000002.txt"), FRAMES[2])
+        self.write(self.truth, TRUTH.replace("2,1,8,-0.0100000,-0.0300000,2.0,0\n", ""))
+        _, r = self.crop("no-truth")
+        self.assertIn("truth.csv: no line for frame 2, row 1", r.stderr)
+        out, r = self.crop("bad-every", "--every", "0")
+        self.assertIn("--every N >= 1", r.stderr)
+        self.assertFalse(os.path.exists(out))
+        os.makedirs(os.path.join(self.tmp.name, "taken"))
+        _, r = self.crop("taken")
+        self.assertIn("exists: give a new directory", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
