@@ -68,8 +68,9 @@ class CropFrames(unittest.TestCase):
         self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000003.txt")),
                          "frame 3\ntime 1.015000000\ncount 2\n-0.0050000 -0.0300000 0\n-0.0350000 0.0100000 1\n")
         self.assertEqual(self.read(os.path.join(out, "truth.csv")),
-                         "frame,row,id,x,y,vx,vy\n0,0,8,-0.0200000,-0.0300000,1.0,0\n1,0,8,-0.0200000,-0.0300000,0.0,0\n"
-                         "2,0,7,-0.0450000,0.0100000,2.0,0\n2,1,8,-0.0100000,-0.0300000,2.0,0\n"
+                         "frame,row,id,x,y,vx,vy\n0,0,8,-0.0200000,-0.0300000,1.0,0\n"
+                         "1,0,8,-0.0200000,-0.0300000,0.0,0\n2,0,7,-0.0450000,0.0100000,2.0,0\n"
+                         "2,1,8,-0.0100000,-0.0300000,2.0,0\n"
                          "3,0,8,-0.0050000,-0.0300000,1.0,0\n3,1,7,-0.0350000,0.0100000,2.0,0\n")
         self.assertEqual(self.read(os.path.join(out, "frames", "end")), "end\n")
 
