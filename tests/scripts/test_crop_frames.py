@@ -10,11 +10,11 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 CROP = os.path.join(TOP, "scripts", "crop-frames")
 
 # Four frames at 200 Hz; body 7 crosses x = -0.05 between frames 1 and 2, body 8 is always
-# downstream of it, body 9 (5-column lines, with extents) only in frame 3.
+# downstream of it, body 9 only in frame 3; two lines have the optional extents (5 columns).
 FRAMES = {
     0: "frame 0\ntime 1.000000000\ncount 2\n-0.0700000 0.0100000 1\n-0.0200000 -0.0300000 0\n",
     1: "frame 1\ntime 1.005000000\ncount 2\n-0.0200000 -0.0300000 0\n-0.0550000 0.0100000 1\n",
-    2: "frame 2\ntime 1.010000000\ncount 2\n-0.0450000 0.0100000 1\n-0.0100000 -0.0300000 0\n",
+    2: "frame 2\ntime 1.010000000\ncount 2\n-0.0450000 0.0100000 1\n-0.0100000 -0.0300000 0 0.0040 0.0040\n",
     3: "frame 3\ntime 1.015000000\ncount 3\n-0.0050000 -0.0300000 0\n-0.0900000 0.0500000 0 0.0040 0.0040\n"
        "-0.0350000 0.0100000 1\n",
 }
@@ -74,18 +74,21 @@ class CropFrames(unittest.TestCase):
                          "3,0,8,-0.0050000,-0.0300000,1.0,0\n3,1,7,-0.0350000,0.0100000,2.0,0\n")
         self.assertEqual(self.read(os.path.join(out, "frames", "end")), "end\n")
 
-    def test_lower_rate_from_either_phase(self):
-        out, r = self.crop("every2", "--every", "2", "--first", "1")
+    def test_lower_rate_keeps_the_frames_of_its_camera(self):
+        out, r = self.crop("100Hz", "--rate", "100")   # frame times 1.000 and 1.010 s
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(sorted(os.listdir(os.path.join(out, "frames"))),
                          ["end", "frame_00000000.txt", "frame_00000001.txt"])
         self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000001.txt")),
-                         "frame 1\ntime 1.015000000\ncount 3\n-0.0050000 -0.0300000 0\n"
-                         "-0.0900000 0.0500000 0 0.0040 0.0040\n-0.0350000 0.0100000 1\n")
+                         "frame 1\ntime 1.010000000\ncount 2\n-0.0450000 0.0100000 1\n"
+                         "-0.0100000 -0.0300000 0 0.0040 0.0040\n")
         self.assertEqual(self.read(os.path.join(out, "truth.csv")),
-                         "frame,row,id,x,y,vx,vy\n0,0,8,-0.0200000,-0.0300000,0.0,0\n0,1,7,-0.0550000,0.0100000,3.0,0\n"
-                         "1,0,8,-0.0050000,-0.0300000,1.0,0\n1,1,9,-0.0900000,0.0500000,1.0,0.1\n"
-                         "1,2,7,-0.0350000,0.0100000,2.0,0\n")
+                         "frame,row,id,x,y,vx,vy\n0,0,7,-0.0700000,0.0100000,3.0,0\n"
+                         "0,1,8,-0.0200000,-0.0300000,1.0,0\n1,0,7,-0.0450000,0.0100000,2.0,0\n"
+                         "1,1,8,-0.0100000,-0.0300000,2.0,0\n")
+        _, r = self.crop("300Hz", "--rate", "300")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("recorded at 200 Hz: a crop keeps rates that divide it, not 300 Hz", r.stderr)
 
     def test_bad_input_names_file_and_line(self):
         self.write(os.path.join(self.frames, "frame_00000002.txt"), FRAMES[2].replace("count 2", "count 3"))
@@ -99,8 +102,8 @@ class CropFrames(unittest.TestCase):
         self.write(self.truth, TRUTH.replace("2,1,8,-0.0100000,-0.0300000,2.0,0\n", ""))
         _, r = self.crop("no-truth")
         self.assertIn("truth.csv: no line for frame 2, row 1", r.stderr)
-        out, r = self.crop("bad-every", "--every", "0")
-        self.assertIn("--every N >= 1", r.stderr)
+        out, r = self.crop("bad-rate", "--rate", "-100")
+        self.assertIn("--rate expects a frame rate in Hz > 0", r.stderr)
         self.assertFalse(os.path.exists(out))
         os.makedirs(os.path.join(self.tmp.name, "taken"))
         _, r = self.crop("taken")
