@@ -165,6 +165,36 @@ def fork_home(variables, geometry, separation):
     return None
 
 
+# A ground truth opens no jet, so nothing in it reads the valves' opening time, and its camera
+# acts on nothing: the recording of a shorter window, or of a frame rate dividing the recorded
+# one, is a crop of it (scripts/crop-frames), byte for byte, when the flow is the same run.
+CROP_VARIABLES = ("valve_duration", "window_length", "frame_rate")
+
+
+def divides(rate, recorded_rate):
+    ratio = float(recorded_rate) / float(rate)
+    return abs(ratio - round(ratio)) < 1e-9
+
+
+def ground_truth_source(name, candidates, forked):
+    """The first of `candidates` (named cases) whose ground truth, cropped to this case's window
+    and frame rate, is this case's, or None: every in.sorter setting but CROP_VARIABLES the
+    same (t_end too), the same geometry, a window at least as long, a frame rate that this
+    case's divides, and the same start: with forks (`forked`), the same fork_home."""
+    mine, geometry, separation = case_settings(name)
+    home = fork_home(mine, geometry, separation) or (name,)
+    for other in candidates:
+        theirs, their_geometry, their_separation = case_settings(other)
+        keys = (set(mine) | set(theirs)) - set(CROP_VARIABLES)
+        if (other != name and their_geometry == geometry and their_separation == separation
+                and all(same_setting(mine.get(k), theirs.get(k)) for k in keys)
+                and float(theirs["window_length"]) >= float(mine["window_length"])
+                and divides(mine["frame_rate"], theirs["frame_rate"])
+                and (not forked or (fork_home(theirs, their_geometry, their_separation) or (other,))[0] == home[0])):
+            return other
+    return None
+
+
 def case_names():
     return (list(VARIATIONS) + reduced_cases() + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
             + ["preliminary-<L>-<material>"])

@@ -9,7 +9,7 @@ import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
-from sorter_cases.catalogue import case_settings, fork_home, hook_variables  # noqa: E402
+from sorter_cases.catalogue import case_settings, fork_home, ground_truth_source, hook_variables  # noqa: E402
 
 
 def home_of(case, **overrides):
@@ -50,6 +50,29 @@ class ForkHome(unittest.TestCase):
         self.assertIsNone(fork_home(variables, dict(geometry, feeder_length=0.2), separation))
         variables, geometry, _ = case_settings("base")
         self.assertIsNone(fork_home(variables, geometry, False))
+
+
+class GroundTruthSource(unittest.TestCase):
+    def test_crops_of_one_flow(self):
+        # No jet opens in a ground truth; a shorter window or a dividing rate is a crop.
+        for case in ("valve-2.5ms", "valve-10ms", "window-0.05", "rate-100"):
+            self.assertEqual(ground_truth_source(case, ["base"], forked=True), "base", case)
+        self.assertEqual(ground_truth_source("rate-100", ["rate-300"], forked=True), "rate-300")
+
+    def test_what_a_crop_cannot_give(self):
+        self.assertIsNone(ground_truth_source("window-0.15", ["base"], forked=False))   # a longer window
+        self.assertIsNone(ground_truth_source("rate-300", ["base"], forked=False))      # 200 Hz holds no 300 Hz
+        self.assertIsNone(ground_truth_source("base", ["rate-300"], forked=False))      # nor 200 Hz in 300 Hz
+        for case in ("maize", "belt-0.45"):
+            self.assertIsNone(ground_truth_source(case, ["base"], forked=False), case)
+        self.assertIsNone(ground_truth_source("base", ["base"], forked=False))
+        # The demo stops at 4.5 s, its variations at 6 s: another run.
+        self.assertIsNone(ground_truth_source("demo-valve-10ms", ["demo"], forked=True))
+
+    def test_the_same_start(self):
+        # window-0.15 continues a fork of its own, base the base fork; from t = 0 both are one flow.
+        self.assertIsNone(ground_truth_source("base", ["window-0.15"], forked=True))
+        self.assertEqual(ground_truth_source("base", ["window-0.15"], forked=False), "window-0.15")
 
 
 class RunCaseForkFolder(unittest.TestCase):

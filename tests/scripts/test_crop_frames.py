@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """scripts/crop-frames: a shorter window and a lower frame rate from recorded frames, checked
 against frames and truth lines written out by hand."""
+import json
 import os
 import subprocess
 import tempfile
@@ -105,9 +106,26 @@ class CropFrames(unittest.TestCase):
         out, r = self.crop("bad-rate", "--rate", "-100")
         self.assertIn("--rate expects a frame rate in Hz > 0", r.stderr)
         self.assertFalse(os.path.exists(out))
-        os.makedirs(os.path.join(self.tmp.name, "taken"))
-        _, r = self.crop("taken")
-        self.assertIn("exists: give a new directory", r.stderr)
+        self.frames = os.path.join(self.tmp.name, "nowhere")
+        _, r = self.crop("no-frames")
+        self.assertIn("nowhere: no such directory of frames", r.stderr)
+
+    def test_a_crop_is_made_again_only_with_replace(self):
+        out, r = self.crop("again", "--x-min", "-0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        record = json.loads(self.read(os.path.join(out, "crop.json")))
+        self.assertEqual((record["frames"], record["x_min"], record["rate"], record["complete"], record["detections"]),
+                         (self.frames, -0.05, None, True, 6))
+        _, r = self.crop("again")
+        self.assertIn("holds frames and truth.csv (a crop: give --replace to make it again)", r.stderr)
+        _, r = self.crop("again", "--replace")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(len(self.read(os.path.join(out, "truth.csv")).splitlines()), 1 + 9)
+        # A recording that is not a crop is never replaced.
+        recording = os.path.join(self.tmp.name, "recording")
+        os.makedirs(os.path.join(recording, "frames"))
+        _, r = self.crop("recording", "--replace")
+        self.assertIn("holds frames, not of a crop: give a new directory", r.stderr)
 
 
 if __name__ == "__main__":

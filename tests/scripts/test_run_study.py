@@ -41,8 +41,39 @@ class RunStudy(unittest.TestCase):
 
     def test_default_is_the_whole_table_2_with_three_seeds(self):
         r = run("--dry-run", "--results", "/r")
-        truth_runs = [line for line in r.stdout.splitlines() if line.endswith("--model none")]
-        self.assertEqual(len(truth_runs), 11 * 3)
+        lines = r.stdout.splitlines()
+        recorded = {line.split("run-case ")[1].split()[0] for line in lines if line.endswith("--model none")}
+        cropped = {line.split("/r/")[3].split("/")[0] for line in lines if "crop-frames" in line}
+        # The valve openings, the 0.05 m window and 100 Hz are the base case's ground truth, cropped.
+        self.assertEqual(cropped, {"valve-2.5ms", "valve-10ms", "window-0.05", "rate-100"})
+        self.assertEqual(recorded, {"base", "belt-0.45", "belt-0.60", "maize", "coffee", "window-0.15", "rate-300"})
+        self.assertEqual(sum(line.endswith("--model none") for line in lines), 7 * 3)
+        self.assertEqual(sum("crop-frames" in line for line in lines), 4 * 3)
+        self.assertEqual(sum("--model tracking" in line for line in lines), 11 * 3)
+
+    def test_a_crop_follows_its_sorting_runs_and_scores_on_the_source_crossings(self):
+        # Named before its source: the source's chains still come first.
+        r = run("rate-100", "base", "--seeds", "2", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = r.stdout.splitlines()
+        self.assertTrue(lines[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
+        mine = [line for line in lines if "rate-100" in line]
+        self.assertEqual(len(mine), 2 * 4)  # sorting run, crop, replay, accuracy per seed
+        self.assertTrue(mine[0].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking"))
+        self.assertIn("crop-frames /r/base/1/frames /r/base/1/truth.csv /r/rate-100/1 --x-min -0.1 --rate 100 "
+                      "--replace", mine[1])
+        self.assertIn("replay /r/rate-100/1/frames", mine[2])
+        self.assertIn("accuracy --crossings /r/base/1/crossings.csv --tracking /r/rate-100/1/tracker-replay.csv "
+                      "--truth /r/rate-100/1/truth.csv", mine[3])
+        self.assertLess(lines.index(mine[1]), len(lines))
+        self.assertNotIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
+        # Alone, or without forks against a longer window, a case records what it needs.
+        r = run("rate-100", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
+        r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertIn("run-case base --seed 1 --results /r --fork --model none", r.stdout)   # another fork
+        r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--no-fork", "--dry-run", "--results", "/r")
+        self.assertIn("crop-frames /r/window-0.15/1/frames /r/window-0.15/1/truth.csv /r/base/1 --x-min -0.1", r.stdout)
 
     def test_bad_input_is_refused_before_anything_runs(self):
         r = run("nonsense", "--dry-run")
@@ -57,10 +88,16 @@ class RunStudy(unittest.TestCase):
         r = run("--reduced", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertEqual(r.returncode, 0, r.stderr)
         truth = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines() if line.endswith("--model none")]
+        sorting = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines() if line.endswith("tracking")]
         self.assertEqual(truth[0], "demo")
-        self.assertEqual(len(truth), 11)  # the demo (reduced base case) and the ten variations
+        self.assertEqual(len(sorting), 11)  # the demo (reduced base case) and the ten variations
         self.assertIn("demo-belt-0.60", truth)
         self.assertIn("demo-coffee", truth)
+        # The demo's shorter t_end is another flow; the variations at 6 s share the 2.5 ms one's
+        # record, 100 Hz the 300 Hz one's.
+        self.assertEqual(len(truth), 8)
+        self.assertEqual(r.stdout.count("crop-frames /r/demo-valve-2.5ms/1/frames"), 2)
+        self.assertIn("crop-frames /r/demo-rate-300/1/frames /r/demo-rate-300/1/truth.csv /r/demo-rate-100/1", r.stdout)
         r = run("--reduced", "base", "--dry-run")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("give either cases or --reduced", r.stderr)
@@ -108,6 +145,16 @@ class RunStudy(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(r.stdout.count("| base-fork | 1 | finished | 9.0 | 8.0 |"), 1)
             self.assertNotIn("valve-2.5ms-fork", r.stdout)
+
+    def test_summary_names_a_cropped_ground_truth_and_its_recording(self):
+        with tempfile.TemporaryDirectory() as results:
+            crop = os.path.join(results, "rate-100", "1")
+            os.makedirs(crop)
+            with open(os.path.join(crop, "crop.json"), "w") as f:
+                json.dump({"frames": os.path.join(results, "base", "1", "frames"), "rate": 100.0}, f)
+            r = run("rate-100", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("| rate-100 | 1 | ground truth cropped from base/1 | - | - |", r.stdout)
 
     def test_run_records_old_and_broken(self):
         with tempfile.TemporaryDirectory() as results:
