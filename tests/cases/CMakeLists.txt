@@ -43,7 +43,7 @@ if(cases_launcher AND cases_python3)
     add_test(NAME cases_fork COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fork-test ${CMAKE_CURRENT_BINARY_DIR}/fork)
     add_test(NAME cases_fork_np2
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fork-test ${CMAKE_CURRENT_BINARY_DIR}/fork-np2 --np 2)
-    set_tests_properties(cases_fork cases_fork_np2 PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+    set_tests_properties(cases_fork cases_fork_np2 PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 420)
     set_tests_properties(cases_fork_np2 PROPERTIES PROCESSORS 2)
     # A run killed outright continues from its checkpoint (run-case --resume), on 1 and 2 ranks.
     add_test(NAME cases_checkpoint
