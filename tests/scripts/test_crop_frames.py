@@ -7,6 +7,8 @@ import subprocess
 import tempfile
 import unittest
 
+import numpy as np
+
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CROP = os.path.join(TOP, "scripts", "crop-frames")
 
@@ -90,6 +92,34 @@ class CropFrames(unittest.TestCase):
         _, r = self.crop("300Hz", "--rate", "300")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("recorded at 200 Hz: a crop keeps rates that divide it, not 300 Hz", r.stderr)
+
+    def test_centroid_error(self):
+        # 4000 detections of one frame at x = -0.05, y = 0: the errors' sample mean and SD.
+        n, sigma = 4000, 0.0003
+        self.write(os.path.join(self.frames, "frame_00000000.txt"),
+                   "frame 0\ntime 1.000000000\ncount %d\n" % n + "-0.0500000 0.0000000 0\n" * n)
+        others = [line + "\n" for line in TRUTH.splitlines()[1:] if not line.startswith("0,")]
+        self.write(self.truth, "frame,row,id,x,y,vx,vy\n" + "".join(f"0,{i},{i},-0.05,0,1.0,0\n" for i in range(n))
+                   + "".join(others))
+        out, r = self.crop("noisy", "--noise", str(sigma), "--noise-seed", "7")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = self.read(os.path.join(out, "frames", "frame_00000000.txt")).splitlines()[3:]
+        x = np.array([float(line.split()[0]) for line in lines]) + 0.05
+        y = np.array([float(line.split()[1]) for line in lines])
+        for e in (x, y):   # mean within 4 standard errors, SD within 5 % (4.5 standard errors of an SD)
+            self.assertLess(abs(e.mean()), 4 * sigma / n ** 0.5)
+            self.assertLess(abs(e.std() / sigma - 1), 0.05)
+        self.assertLess(abs(np.corrcoef(x, y)[0, 1]), 4 / n ** 0.5)
+        self.assertTrue(all(line.endswith(" 0") for line in lines))
+        truth = self.read(os.path.join(out, "truth.csv")).splitlines()
+        self.assertEqual(truth[1], f"0,0,0,{lines[0].split()[0]},{lines[0].split()[1]},1.0,0")  # as in the frame
+        # Other frames' lines keep their colour and extents; a seed gives the same errors again.
+        self.assertEqual(self.read(os.path.join(out, "frames", "frame_00000002.txt")).splitlines()[4].split()[2:],
+                         ["0", "0.0040", "0.0040"])
+        again, _ = self.crop("noisy-again", "--noise", str(sigma), "--noise-seed", "7")
+        self.assertEqual(self.read(os.path.join(again, "truth.csv")), self.read(os.path.join(out, "truth.csv")))
+        other, _ = self.crop("noisy-other", "--noise", str(sigma), "--noise-seed", "8")
+        self.assertNotEqual(self.read(os.path.join(other, "truth.csv")), self.read(os.path.join(out, "truth.csv")))
 
     def test_bad_input_names_file_and_line(self):
         self.write(os.path.join(self.frames, "frame_00000002.txt"), FRAMES[2].replace("count 2", "count 3"))
