@@ -102,6 +102,27 @@ class RunStudy(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("give either cases or --reduced", r.stderr)
 
+    def test_a_crop_waits_for_its_source_and_fails_with_it(self):
+        # The chains' order and hand-over only: a stand-in for LIGGGHTS whose ground truth (the
+        # run whose camera records) fails and whose sorting runs succeed at once.
+        with tempfile.TemporaryDirectory() as tmp:
+            launcher = os.path.join(tmp, "sorter-liggghts")
+            with open(launcher, "w") as f:
+                f.write('#!/bin/sh\ncase "$*" in *"hook_camera record"*) exit 1;; esac\nexit 0\n')
+            os.chmod(launcher, 0o755)
+            results = os.path.join(tmp, "results")
+            r = subprocess.run(["/usr/bin/python3", STUDY, "valve-10ms", "base", "--seeds", "1", "--models", "tracking",
+                                "--no-fork", "--jobs", "2", "--results", results, "--tracker", "/bin/true"],
+                               capture_output=True, text=True, env=dict(os.environ, SORTER_LIGGGHTS=launcher))
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("| base | 1 | failed: ", r.stdout)
+            self.assertIn("| valve-10ms | 1 | the ground truth of base, seed 1, that this case's is cropped from, "
+                          "failed |", r.stdout)
+            with open(os.path.join(results, "valve-10ms-seed1.log")) as f:
+                log = f.read()
+            self.assertIn("--model tracking", log)     # its sorting run ran
+            self.assertNotIn("crop-frames", log)       # and nothing was cropped
+
     def test_summary_overview_is_computed_from_the_result_files(self):
         with tempfile.TemporaryDirectory() as results:
             accuracy = os.path.join(results, "demo", "1", "accuracy")
