@@ -165,15 +165,22 @@ def fork_home(variables, geometry, separation):
     return None
 
 
+def home_case(name):
+    """The named case whose fork serves the runs of case `name` (itself when no other's does)."""
+    home = fork_home(*case_settings(name))
+    return home[0] if home else name
+
+
 # A ground truth opens no jet, so nothing in it reads the valves' opening time, and its camera
 # acts on nothing: the recording of a shorter window, or of a frame rate dividing the recorded
 # one, is a crop of it (scripts/crop-frames), byte for byte, when the flow is the same run.
 CROP_VARIABLES = ("valve_duration", "window_length", "frame_rate")
 
 
-def divides(rate, recorded_rate):
+def divides(rate, recorded_rate, tolerance=1e-9):
+    """Whether recorded_rate is a whole multiple of rate (to `tolerance` in their ratio)."""
     ratio = float(recorded_rate) / float(rate)
-    return abs(ratio - round(ratio)) < 1e-9
+    return abs(ratio - round(ratio)) < tolerance
 
 
 def ground_truth_source(name, candidates, forked):
@@ -182,7 +189,6 @@ def ground_truth_source(name, candidates, forked):
     same (t_end too), the same geometry, a window at least as long, a frame rate that this
     case's divides, and the same start: with forks (`forked`), the same fork_home."""
     mine, geometry, separation = case_settings(name)
-    home = fork_home(mine, geometry, separation) or (name,)
     for other in candidates:
         theirs, their_geometry, their_separation = case_settings(other)
         keys = (set(mine) | set(theirs)) - set(CROP_VARIABLES)
@@ -190,7 +196,7 @@ def ground_truth_source(name, candidates, forked):
                 and all(same_setting(mine.get(k), theirs.get(k)) for k in keys)
                 and float(theirs["window_length"]) >= float(mine["window_length"])
                 and divides(mine["frame_rate"], theirs["frame_rate"])
-                and (not forked or (fork_home(theirs, their_geometry, their_separation) or (other,))[0] == home[0])):
+                and (not forked or home_case(other) == home_case(name))):
             return other
     return None
 
