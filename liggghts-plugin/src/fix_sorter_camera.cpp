@@ -2,8 +2,10 @@
 #include "fix_sorter_camera.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -147,6 +149,17 @@ void FixSorterCamera::parse_arguments(int narg, char **arg) {
     } else if (args.is(i, "truth")) {
       args.require(++i, "keyword 'truth'", "a file name");
       truth_path_ = args.word(i);
+    } else if (args.is(i, "noise")) {
+      const double sd = args.number(i + 1, "keyword 'noise' (SD)");
+      if (!(sd >= 0.0)) {
+        args.fail(("keyword 'noise' expects an SD >= 0 [length], got '" + std::string(args.word(i + 1)) + "'").c_str());
+      }
+      const long seed = args.integer(i + 2, "keyword 'noise' (seed)");
+      if (seed <= 0) {
+        args.fail(("keyword 'noise' expects a seed > 0, got '" + std::string(args.word(i + 2)) + "'").c_str());
+      }
+      centroid_error_ = sorter::camera::CentroidError(sd, static_cast<std::uint64_t>(seed));
+      i += 2;
     } else if (args.is(i, "reject_types")) {
       i = colours_.parse(lmp, style_name, narg, arg, i) - 1;
     } else {
@@ -260,7 +273,7 @@ void FixSorterCamera::take_due_frames() {
 /* ---------------------------------------------------------------------- */
 
 void FixSorterCamera::take_frame(long frame, double lookahead) {
-  std::vector<double> rows = gather_rows(world, sightings(lookahead));
+  std::vector<double> rows = gather_rows(world, sightings(frame, lookahead));
   // Sorted by x, then y (then id): a frame does not depend on how the bodies are spread over
   // ranks, so serial and parallel frames are byte-identical.
   sort_rows(rows, columns, {column_x, column_y, column_id});
@@ -292,10 +305,11 @@ void FixSorterCamera::take_frame(long frame, double lookahead) {
 /* ----------------------------------------------------------------------
    The bodies of the group that this rank owns and whose centre lies in the window at
    t_now + lookahead: every multi-sphere clump once (centre of mass, bounding box of its
-   spheres) and every free sphere.
+   spheres) and every free sphere. Whether a body is seen depends on its true centre; the
+   position it is seen at carries the centroid error (`noise`).
 ------------------------------------------------------------------------- */
 
-std::vector<double> FixSorterCamera::sightings(double lookahead) {
+std::vector<double> FixSorterCamera::sightings(long frame, double lookahead) {
   bodies_.update();
   std::vector<double> rows;
   for (const BodyState &body : bodies_.bodies()) {
@@ -303,7 +317,8 @@ std::vector<double> FixSorterCamera::sightings(double lookahead) {
     const double x = body.x[0] + body.v[0] * lookahead;
     const double y = body.x[1] + body.v[1] * lookahead;
     if (x < x_lo_ || x > x_hi_ || y < y_lo_ || y > y_hi_) continue;
-    rows.insert(rows.end(), {x, y, static_cast<double>(colours_.colour_class(body.type)), body.hi[0] - body.lo[0],
+    const std::array<double, 2> offset = centroid_error_.offset(frame, body.tag);
+    rows.insert(rows.end(), {x + offset[0], y + offset[1], static_cast<double>(colours_.colour_class(body.type)), body.hi[0] - body.lo[0],
                              body.hi[1] - body.lo[1], static_cast<double>(body.tag), body.v[0], body.v[1]});
   }
   return rows;

@@ -12,6 +12,7 @@ FixStyle(sorter/camera,FixSorterCamera)
 #define LMP_FIX_SORTER_CAMERA_H
 
 #include "body_access.h"
+#include "centroid_error.h"
 #include "fix.h"
 
 #include <cstdio>
@@ -51,7 +52,7 @@ class FixSorterCamera : public Fix {
   double frame_time(long frame) const;
   void take_due_frames();
   void take_frame(long frame, double lookahead);
-  std::vector<double> sightings(double lookahead);
+  std::vector<double> sightings(long frame, double lookahead);
   void publish_on_root(long frame, const std::vector<double> &rows);
   void apply_commands(const std::vector<double> &flat);
   void write_truth(long frame, const std::vector<double> &rows);
@@ -69,6 +70,7 @@ class FixSorterCamera : public Fix {
   std::string nozzles_id_;
   bool extents_ = false;
   std::string truth_path_;
+  sorter::camera::CentroidError centroid_error_{0.0, 1};
   ColourClasses colours_;
 
   // state

@@ -40,6 +40,8 @@ class ForkHome(unittest.TestCase):
         # --var values are strings: "0.10" is the base window, "0.0050" its valve time.
         self.assertEqual(home_of("valve-10ms", window_length="0.10", valve_duration="0.0050"), ("base", 0.10))
         self.assertEqual(home_of("base", window_length="0.12"), ("window-0.15", 0.15))
+        # The camera's centroid error acts from the window on: the base fork serves it.
+        self.assertEqual(home_of("base", camera_noise="0.0003", camera_noise_seed="2"), ("base", 0.10))
         # A feeder amplitude or batch no named case has: no named home (the run's own case).
         self.assertIsNone(home_of("base", amplitude="0.0003"))
         self.assertIsNone(home_of("base", batch_mass="0.01"))

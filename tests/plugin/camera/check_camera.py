@@ -16,6 +16,9 @@ file and the exchange against values worked out here, independently of the fix:
              commands arrive, the exchange continues over both runs and ends with `end`
   unfix      `unfix` between two runs ends the exchange at once (end marker), the run goes on
   timeout    lock-step with nobody answering: a clear error naming the awaited file
+  noise      centroid error (`noise SD SEED`) serial and on 2 ranks: frames byte-identical, each
+             row's offset from the analytic centre has mean 0 and SD SD, bodies are seen by
+             their true centres, truth rows repeat the frame's x, y; another seed, other offsets
   errors     malformed answer, a directory holding an earlier run, bad keywords
   example    liggghts-plugin/examples/camera runs as documented and records a complete exchange
 """
@@ -323,6 +326,67 @@ def cmd_parallel(runner, _args):
     finish("parallel")
 
 
+NOISE_SD = 1.0e-3  # far above the 0.1 um print resolution and the 0.15 um tolerance of the frames test
+
+
+def noisy_offsets(folder):
+    """(frame, id) -> (dx, dy): each row's position in the frame minus the analytic centre.
+    Also checks which bodies are seen (by their true centres), the rows' order and the truth file."""
+    truth = read_truth(folder / "truth.csv")
+    offsets = {}
+    for k in range(expected_frame_count()):
+        path = folder / "exchange" / f"frame_{k:08d}.txt"
+        if not check(path.is_file(), f"missing {path}"):
+            continue
+        _, _, count, rows = read_frame(path)
+        state = analytic(k / RATE)
+        visible = {i for i, s in state.items() if i != HIDDEN_ID and in_window(s[0], s[1])}
+        measured = [(float(r[0]), float(r[1])) for r in rows]
+        check(measured == sorted(measured), f"{path}: rows not sorted by their measured x, then y")
+        ids = []
+        for row_index, row in enumerate(rows):
+            ident, tx, ty, _, _ = truth.get((k, row_index), (None, None, None, None, None))
+            check(tx == row[0] and ty == row[1], f"truth: frame {k} row {row_index} says {tx} {ty}, frame {row}")
+            if ident in state:
+                ids.append(ident)
+                offsets[(k, ident)] = (float(row[0]) - state[ident][0], float(row[1]) - state[ident][1])
+        check(sorted(ids) == sorted(visible) and count == len(visible),
+              f"{path}: bodies {sorted(ids)} seen, {sorted(visible)} have their centre in the window")
+    return offsets
+
+
+def cmd_noise(runner, _args):
+    runs = {}
+    for name, ranks, seed in (("noise_np1", 1, 5), ("noise_np2", 2, 5), ("noise_seed6", 1, 6)):
+        folder = runner.fresh(name)
+        result = runner.liggghts(folder, sphere_scene("exchange", f"mode record noise {NOISE_SD:g} {seed}",
+                                                      truth="truth.csv"), ranks=ranks)
+        if check(result.returncode == 0, f"{name}: LIGGGHTS failed:\n{result.stdout[-3000:]}{result.stderr[-2000:]}"):
+            runs[name] = folder
+    if len(runs) < 3:
+        finish("noise")
+    for k in range(expected_frame_count()):
+        frame = f"exchange/frame_{k:08d}.txt"
+        check((runs["noise_np1"] / frame).read_bytes() == (runs["noise_np2"] / frame).read_bytes(),
+              f"{frame} differs between 1 and 2 ranks")
+    check_both_subdomains_seen(runs["noise_np2"] / "exchange")
+
+    offsets = noisy_offsets(runs["noise_np1"])
+    errors = [d for pair in offsets.values() for d in pair]
+    n = len(errors)
+    mean = sum(errors) / n
+    sd = math.sqrt(sum(e * e for e in errors) / n)
+    # n is about 100: the SD's standard error is 7 %, the mean's NOISE_SD / 10; bounds at 4 of them.
+    check(n >= 80, f"noise: only {n} error components to test")
+    check(abs(mean) < 4 * NOISE_SD / math.sqrt(n), f"noise: mean offset {mean:.3g} m, expected 0")
+    check(0.7 * NOISE_SD < sd < 1.3 * NOISE_SD, f"noise: offset SD {sd:.3g} m, expected {NOISE_SD:g}")
+    other = noisy_offsets(runs["noise_seed6"])
+    check(other.keys() == offsets.keys(), "noise: another seed changed which bodies are seen")
+    check(all(other[key] != offsets[key] for key in offsets), "noise: another seed repeated an offset")
+    print(f"noise: {n} error components, mean {mean:.2e} m, SD {sd:.3e} m (set {NOISE_SD:g})")
+    finish("noise")
+
+
 def cmd_lockstep(runner, args):
     folder = runner.fresh(f"lockstep_np{args.np}")
     exchange = folder / "exchange"
@@ -427,6 +491,9 @@ def cmd_errors(runner, _args):
         ("mode record nozzles integrate", "keyword 'nozzles' needs mode lockstep"),
         ("mode sometimes", "keyword 'mode' expects lockstep or record, got 'sometimes'"),
         ("mode record reject_types 7", "reject_types: atom type '7' is not in 1..3"),
+        ("mode record noise -0.001 5", "keyword 'noise' expects an SD >= 0 [length], got '-0.001'"),
+        ("mode record noise 0.001 0", "keyword 'noise' expects a seed > 0, got '0'"),
+        ("mode record noise 0.001", "keyword 'noise' (seed) expects"),
     ]
     folder = runner.fresh("errors_keywords")
     (folder / "in.bad").write_text(sphere_scene("exchange", "${arguments}"))
@@ -575,7 +642,8 @@ def cmd_example(runner, args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("command",
-                        choices=["frames", "parallel", "clumps", "lockstep", "unfix", "timeout", "errors", "example"])
+                        choices=["frames", "parallel", "noise", "clumps", "lockstep", "unfix", "timeout", "errors",
+                                 "example"])
     parser.add_argument("--launcher", required=True)
     parser.add_argument("--mpiexec", default="mpirun")
     parser.add_argument("--responder", help="camera_test_responder (lockstep, errors)")
@@ -584,7 +652,7 @@ def main():
     parser.add_argument("--example", help="liggghts-plugin/examples/camera (example)")
     args = parser.parse_args()
     runner = Runner(args)
-    {"frames": cmd_frames, "parallel": cmd_parallel, "clumps": cmd_clumps, "lockstep": cmd_lockstep,
+    {"frames": cmd_frames, "parallel": cmd_parallel, "noise": cmd_noise, "clumps": cmd_clumps, "lockstep": cmd_lockstep,
      "unfix": cmd_unfix, "timeout": cmd_timeout, "errors": cmd_errors, "example": cmd_example}[args.command](runner, args)
 
 
