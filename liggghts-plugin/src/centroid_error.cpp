@@ -10,7 +10,7 @@ namespace sorter::camera {
 namespace {
 
 // SplitMix64's output function (Steele, Lea, Flood 2014): a bijection of 64-bit words whose
-// outputs for neighbouring inputs pass BigCrush, so hashing (seed, frame, body) through it
+// outputs for neighbouring inputs pass BigCrush, so hashing (seed, time, body) through it
 // gives each detection its own independent draw without any generator state to share.
 std::uint64_t mix(std::uint64_t z) {
   z += 0x9e3779b97f4a7c15ULL;
@@ -31,10 +31,14 @@ CentroidError::CentroidError(double sd, std::uint64_t seed) : sd_(sd), seed_(see
   }
 }
 
-std::array<double, 2> CentroidError::offset(std::int64_t frame, std::int64_t body) const {
+std::array<double, 2> CentroidError::offset(double time, std::int64_t body) const {
+  constexpr double latest_time = 9.0e9;  // [s]: its nanoseconds still fit an int64
+  if (!(std::abs(time) <= latest_time)) {
+    throw std::invalid_argument("centroid error: frame time " + std::to_string(time) + " s is not finite or beyond 9e9 s");
+  }
   if (sd_ == 0.0) return {0.0, 0.0};
-  const std::uint64_t key =
-      mix(mix(mix(seed_) ^ static_cast<std::uint64_t>(frame)) ^ static_cast<std::uint64_t>(body));
+  const auto nanoseconds = static_cast<std::uint64_t>(std::llround(time * 1.0e9));
+  const std::uint64_t key = mix(mix(mix(seed_) ^ nanoseconds) ^ static_cast<std::uint64_t>(body));
   // Box-Muller: two uniforms give exactly the two independent normals a detection needs.
   const double radius = sd_ * std::sqrt(-2.0 * std::log(unit_interval(mix(key + 1))));
   const double angle = 2.0 * M_PI * unit_interval(mix(key + 2));

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A camera's centroid error: independent normal errors on x and y of each detection, as a
-// function of (seed, frame, body) alone. The same body in the same frame thus gets the same
-// error whichever MPI rank owns it and whichever run takes the frame (a ground truth and the
-// sorting runs continued from one fork see one camera). No LIGGGHTS.
+// function of (seed, frame time, body) alone. The same body at the same time thus gets the
+// same error whichever MPI rank owns it and whichever run takes the frame: a ground truth and
+// the sorting runs continued from one fork see one camera, and a slower camera's frames are
+// those of a faster one at its times. No LIGGGHTS.
 #ifndef SORTER_CENTROID_ERROR_H
 #define SORTER_CENTROID_ERROR_H
 
@@ -19,8 +20,10 @@ class CentroidError {
 
   double sd() const { return sd_; }
 
-  /// The error (dx, dy) of the detection of `body` in frame `frame`.
-  std::array<double, 2> offset(std::int64_t frame, std::int64_t body) const;
+  /// The error (dx, dy) of the detection of `body` in the frame taken at `time` [s], which
+  /// counts to the nanosecond (frame files print times so). Throws std::invalid_argument for a
+  /// time that is not finite or beyond 9e9 s.
+  std::array<double, 2> offset(double time, std::int64_t body) const;
 
  private:
   double sd_;

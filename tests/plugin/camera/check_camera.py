@@ -18,7 +18,8 @@ file and the exchange against values worked out here, independently of the fix:
   timeout    lock-step with nobody answering: a clear error naming the awaited file
   noise      centroid error (`noise SD SEED`) serial and on 2 ranks: frames byte-identical, each
              row's offset from the analytic centre has mean 0 and SD SD, bodies are seen by
-             their true centres, truth rows repeat the frame's x, y; another seed, other offsets
+             their true centres, truth rows repeat the frame's x, y; another seed, other
+             offsets; a 100 Hz camera's frames are the 300 Hz camera's at its times
   errors     malformed answer, a directory holding an earlier run, bad keywords
   example    liggghts-plugin/examples/camera runs as documented and records a complete exchange
 """
@@ -357,13 +358,15 @@ def noisy_offsets(folder):
 
 def cmd_noise(runner, _args):
     runs = {}
-    for name, ranks, seed in (("noise_np1", 1, 5), ("noise_np2", 2, 5), ("noise_seed6", 1, 6)):
+    variants = (("noise_np1", 1, 5, ""), ("noise_np2", 2, 5, ""), ("noise_seed6", 1, 6, ""),
+                ("noise_rate100", 1, 5, " rate 100"))  # the later 'rate' replaces the scene's 300 Hz
+    for name, ranks, seed, more in variants:
         folder = runner.fresh(name)
-        result = runner.liggghts(folder, sphere_scene("exchange", f"mode record noise {NOISE_SD:g} {seed}",
+        result = runner.liggghts(folder, sphere_scene("exchange", f"mode record noise {NOISE_SD:g} {seed}{more}",
                                                       truth="truth.csv"), ranks=ranks)
         if check(result.returncode == 0, f"{name}: LIGGGHTS failed:\n{result.stdout[-3000:]}{result.stderr[-2000:]}"):
             runs[name] = folder
-    if len(runs) < 3:
+    if len(runs) < len(variants):
         finish("noise")
     for k in range(expected_frame_count()):
         frame = f"exchange/frame_{k:08d}.txt"
@@ -383,6 +386,12 @@ def cmd_noise(runner, _args):
     other = noisy_offsets(runs["noise_seed6"])
     check(other.keys() == offsets.keys(), "noise: another seed changed which bodies are seen")
     check(all(other[key] != offsets[key] for key in offsets), "noise: another seed repeated an offset")
+    slow_frames = sorted((runs["noise_rate100"] / "exchange").glob("frame_*.txt"))
+    check(len(slow_frames) == expected_frame_count() // 3 + 1, f"noise: {len(slow_frames)} frames at 100 Hz")
+    for k, path in enumerate(slow_frames):
+        fast = runs["noise_np1"] / "exchange" / f"frame_{3 * k:08d}.txt"
+        check(path.read_text().splitlines()[1:] == fast.read_text().splitlines()[1:],
+              f"noise: 100 Hz frame {k} is not the 300 Hz frame {3 * k} at the same time")
     print(f"noise: {n} error components, mean {mean:.2e} m, SD {sd:.3e} m (set {NOISE_SD:g})")
     finish("noise")
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The camera's centroid error against the normal distribution's own figures: moments, the
-// share of draws beyond 2 SD, and no correlation between axes, frames or bodies.
+// share of draws beyond 2 SD, and no correlation between axes, frames or bodies; and what a
+// draw depends on.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,12 +19,12 @@ struct Sample {
   std::vector<double> x, y;
 };
 
-// Errors of bodies 1..bodies in frames 0..frames-1, in that order (body fastest).
+// Errors of bodies 1..bodies in frames 0..frames-1 of a 200 Hz camera, in that order (body fastest).
 Sample draw(const CentroidError &error, int frames, int bodies) {
   Sample s;
   for (int k = 0; k < frames; ++k) {
     for (int b = 1; b <= bodies; ++b) {
-      const auto d = error.offset(k, b);
+      const auto d = error.offset(k / 200.0, b);
       s.x.push_back(d[0]);
       s.y.push_back(d[1]);
     }
@@ -83,35 +84,42 @@ TEST_CASE("The centroid errors of axes, frames and bodies are uncorrelated", "[c
   CHECK(std::abs(correlation(s.x, s.y, bodies)) < bound);
 }
 
-TEST_CASE("A detection's error depends on seed, frame and body alone", "[centroid_error]") {
+TEST_CASE("A detection's error depends on seed, frame time and body alone", "[centroid_error]") {
   const CentroidError a(1.0e-3, 42);
   const CentroidError b(1.0e-3, 42);
-  CHECK(a.offset(17, 1234) == b.offset(17, 1234));
-  CHECK(a.offset(17, 1234) == a.offset(17, 1234));
-  CHECK(a.offset(17, 1234) != a.offset(18, 1234));
-  CHECK(a.offset(17, 1234) != a.offset(17, 1235));
-  CHECK(a.offset(17, 1234) != CentroidError(1.0e-3, 43).offset(17, 1234));
+  const double t = 2.85;
+  CHECK(a.offset(t, 1234) == b.offset(t, 1234));
+  CHECK(a.offset(t, 1234) == a.offset(t, 1234));
+  CHECK(a.offset(t, 1234) != a.offset(t + 1.0e-9, 1234));
+  CHECK(a.offset(t, 1234) != a.offset(t, 1235));
+  CHECK(a.offset(t, 1234) != CentroidError(1.0e-3, 43).offset(t, 1234));
+  // One instant reached by cameras of 100, 200 and 300 Hz (frame times t0 + k/f): one error.
+  CHECK(a.offset(2.8 + 3 / 100.0, 7) == a.offset(2.8 + 6 / 200.0, 7));
+  CHECK(a.offset(2.8 + 3 / 100.0, 7) == a.offset(2.8 + 9 / 300.0, 7));
   // The SD scales the same draw.
-  const auto unit = CentroidError(1.0, 42).offset(17, 1234);
-  CHECK(a.offset(17, 1234)[0] == Approx(1.0e-3 * unit[0]).epsilon(1e-12));
-  CHECK(a.offset(17, 1234)[1] == Approx(1.0e-3 * unit[1]).epsilon(1e-12));
+  const auto unit = CentroidError(1.0, 42).offset(t, 1234);
+  CHECK(a.offset(t, 1234)[0] == Approx(1.0e-3 * unit[0]).epsilon(1e-12));
+  CHECK(a.offset(t, 1234)[1] == Approx(1.0e-3 * unit[1]).epsilon(1e-12));
 }
 
 TEST_CASE("A zero SD gives exact centroids; a negative or non-finite SD is refused", "[centroid_error]") {
-  CHECK(CentroidError(0.0, 1).offset(3, 4) == std::array<double, 2>{0.0, 0.0});
+  CHECK(CentroidError(0.0, 1).offset(3.0, 4) == std::array<double, 2>{0.0, 0.0});
   CHECK_THROWS_AS(CentroidError(-1.0e-4, 1), std::invalid_argument);
   CHECK_THROWS_AS(CentroidError(std::numeric_limits<double>::quiet_NaN(), 1), std::invalid_argument);
   CHECK_THROWS_AS(CentroidError(std::numeric_limits<double>::infinity(), 1), std::invalid_argument);
 }
 
-TEST_CASE("Every draw is finite, the extreme inputs too", "[centroid_error]") {
+TEST_CASE("Every draw is finite, the extreme inputs too; a time that is not is refused", "[centroid_error]") {
   const CentroidError error(1.0, 0);
-  for (std::int64_t frame : {std::int64_t{0}, std::int64_t{-1}, std::numeric_limits<std::int64_t>::max()}) {
+  for (double time : {0.0, -1.0e-9, 9.0e9}) {
     for (std::int64_t body : {std::int64_t{0}, std::int64_t{1}, std::numeric_limits<std::int64_t>::min()}) {
-      const auto d = error.offset(frame, body);
+      const auto d = error.offset(time, body);
       CHECK(std::isfinite(d[0]));
       CHECK(std::isfinite(d[1]));
       CHECK(std::hypot(d[0], d[1]) < 9.0);  // sqrt(-2 ln 2^-53) = 8.57: the largest radius there is
     }
   }
+  CHECK_THROWS_AS(error.offset(std::numeric_limits<double>::quiet_NaN(), 1), std::invalid_argument);
+  CHECK_THROWS_AS(error.offset(std::numeric_limits<double>::infinity(), 1), std::invalid_argument);
+  CHECK_THROWS_AS(error.offset(1.0e10, 1), std::invalid_argument);
 }
