@@ -240,6 +240,20 @@ class RunStudy(unittest.TestCase):
             figures = [line for line in r.stdout.splitlines() if line.startswith("![")]
             self.assertEqual(figures, ["![sorting over the belt length](sorting-demo-belt_length.png)"])
 
+    def test_a_camera_with_a_centroid_error_records_and_sorts_and_crops_as_without(self):
+        r = run("base", "rate-100", "--seeds", "1", "--models", "tracking", "--camera-noise", "0.0003",
+                "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        runs = [line for line in r.stdout.splitlines() if "run-case" in line]
+        self.assertEqual(len(runs), 3)  # base: ground truth and tracking; rate-100: tracking (a crop of base's)
+        for line in runs:
+            self.assertIn("--fork --var camera_noise 0.0003 --model", line)
+        self.assertIn("crop-frames /r/base/1/frames", r.stdout)
+        self.assertNotIn("--noise", r.stdout)  # the recording's own errors, not a second draw
+        for bad in ("-0.001", "nan", "0.5"):
+            r = run("base", "--camera-noise", bad, "--dry-run")
+            self.assertIn("--camera-noise expects an SD in m", r.stderr, bad)
+
     def test_every_run_of_a_chain_gets_the_same_ranks(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--np", "2", "--dry-run", "--results", "/r")
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
