@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -35,6 +36,14 @@ int FixArgs::steps(int i, const char *what) const {
   const long value = integer(i, what);
   if (value < 1 || value > 1000000000L) fail((std::string(what) + " expects a number of steps >= 1").c_str());
   return static_cast<int>(value);
+}
+
+sorter::camera::CentroidError FixArgs::centroid_error(int i) const {
+  const double sd = number(i, "keyword 'noise' (SD)");
+  if (!(sd >= 0.0)) fail((std::string("keyword 'noise' expects an SD >= 0 [length], got '") + arg_[i] + "'").c_str());
+  const long seed = integer(i + 1, "keyword 'noise' (seed)");
+  if (seed <= 0) fail((std::string("keyword 'noise' expects a seed > 0, got '") + arg_[i + 1] + "'").c_str());
+  return sorter::camera::CentroidError(sd, static_cast<std::uint64_t>(seed));
 }
 
 double FixArgs::number(int i, const char *what) const {

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "centroid_error.h"
+
 namespace LAMMPS_NS {
 
 class LAMMPS;
@@ -27,6 +29,8 @@ class FixArgs {
   std::string text(int i, const char *what, const char *expected) const;
   // arg[i] as a number of time steps >= 1.
   int steps(int i, const char *what) const;
+  // arg[i], arg[i + 1] as the values of keyword `noise SD SEED` (a camera's centroid error).
+  sorter::camera::CentroidError centroid_error(int i) const;
 
   [[noreturn]] void fail(const char *message) const;
   [[noreturn]] void unknown_keyword(int i) const;

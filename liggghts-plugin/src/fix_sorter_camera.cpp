@@ -5,7 +5,6 @@
 #include <array>
 #include <cerrno>
 #include <chrono>
-#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -150,15 +149,7 @@ void FixSorterCamera::parse_arguments(int narg, char **arg) {
       args.require(++i, "keyword 'truth'", "a file name");
       truth_path_ = args.word(i);
     } else if (args.is(i, "noise")) {
-      const double sd = args.number(i + 1, "keyword 'noise' (SD)");
-      if (!(sd >= 0.0)) {
-        args.fail(("keyword 'noise' expects an SD >= 0 [length], got '" + std::string(args.word(i + 1)) + "'").c_str());
-      }
-      const long seed = args.integer(i + 2, "keyword 'noise' (seed)");
-      if (seed <= 0) {
-        args.fail(("keyword 'noise' expects a seed > 0, got '" + std::string(args.word(i + 2)) + "'").c_str());
-      }
-      centroid_error_ = sorter::camera::CentroidError(sd, static_cast<std::uint64_t>(seed));
+      centroid_error_ = args.centroid_error(i + 1);
       i += 2;
     } else if (args.is(i, "reject_types")) {
       i = colours_.parse(lmp, style_name, narg, arg, i) - 1;

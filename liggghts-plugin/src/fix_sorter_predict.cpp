@@ -14,6 +14,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -83,6 +84,12 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
     } else if (args.is(iarg, "flush")) {
       flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
+    } else if (args.is(iarg, "noise")) {
+      if (model_ != Model::LineScan) {
+        args.fail("keyword 'noise' is the line-scan camera's centroid error; idealcv is exact by definition");
+      }
+      linescan_error_ = args.centroid_error(iarg + 1);
+      iarg += 3;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
     } else {
@@ -167,12 +174,18 @@ int FixSorterPredict::nozzle_at(double y) const {
 // DESIGN §4, with the belt end at x = belt_end and the bar at x = bar:
 //   line scan: t = t0 + (bar - belt_end) / v_pr,  y = y0
 //   ideal CV:  t = t0 + (bar - belt_end) / vx,    y = y0 + vy (bar - belt_end) / vx
+// The line-scan camera sees (t0, y0) with its centroid error (dx, dy): its image rows are lines
+// of the belt at v_pr, so a centroid dx downstream of the body's is a crossing dx / v_pr earlier.
 void FixSorterPredict::predict(const BodyState &body, double t0, const double *x0, const double *v0) {
   const double distance = bar_x_ - belt_end_x_;
   double t_bar = 0.0, y_bar = 0.0;
+  double t_seen = t0, y_seen = x0[1];
   if (model_ == Model::LineScan) {
-    t_bar = t0 + distance / linescan_speed_;
-    y_bar = x0[1];
+    const std::array<double, 2> offset = linescan_error_.offset(t0, body.tag);
+    t_seen = t0 - offset[0] / linescan_speed_;
+    y_seen = x0[1] + offset[1];
+    t_bar = t_seen + distance / linescan_speed_;
+    y_bar = y_seen;
   } else {
     if (!(v0[0] > 0.0)) return;  // cannot happen for a forward crossing; no straight line to the bar
     const double flight = distance / v0[0];
@@ -195,9 +208,9 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
   row[kId] = body.tag;
   row[kClump] = body.clump ? 1 : 0;
   row[kColour] = colour;
-  row[kTExit] = t0;
+  row[kTExit] = t_seen;
   row[kXExit] = x0[0];
-  row[kYExit] = x0[1];
+  row[kYExit] = y_seen;
   row[kVx] = v0[0];
   row[kVy] = v0[1];
   row[kTBar] = t_bar;

@@ -13,6 +13,7 @@ FixStyle(sorter/predict,FixSorterPredict)
 #define LMP_FIX_SORTER_PREDICT_H
 
 #include "body_access.h"
+#include "centroid_error.h"
 #include "fix.h"
 #include "root_csv_file.h"
 #include "step_crossings.h"
@@ -50,6 +51,7 @@ class FixSorterPredict : public Fix {
 
   Model model_ = Model::IdealCV;
   double linescan_speed_ = 0.0;  // v_pr [m/s]
+  sorter::camera::CentroidError linescan_error_{0.0, 1};  // keyword noise
   double belt_end_x_ = 0.0;
   double bar_x_ = 0.075;
   double duration_ = 0.005;      // valve activation d [s]

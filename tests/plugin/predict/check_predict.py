@@ -8,7 +8,12 @@ example    each prediction against DESIGN §4 evaluated here from the belt-end c
            y = y0 + vy 0.075 / vx; nozzle floor((y + 0.09) / 0.01125); valve from t - d/2 to
            t + d/2. Ideal CV must meet the actual bar crossing within 1e-4 s and 0.1 mm (free
            flight), and be closer to it than line scan. With --np 2: the same files as on one rank.
+noise      the example with the line-scan camera's centroid error (-var noise 1 mm): each line-scan
+           prediction starts from the crossing seen dx / v_pr early and dy aside, (dx, dy) with
+           mean 0 and SD 1 mm over the bodies; t_bar, y_bar follow from the crossing seen; ideal CV
+           as without. With --np 2: the same files as on one rank.
 bad_input  wrong arguments stop with an error that names the style and the mistake"""
+import math
 import os
 import sys
 
@@ -33,12 +38,12 @@ def close(a, b, tolerance, what):
     sr.check(abs(a - b) <= tolerance, "%s: %.9f, expected %.9f" % (what, a, b))
 
 
-def check_predictions(run_dir):
+def check_predictions(run_dir, noise_sd=0.0):
     preliminary = first_forward(sr.read_csv(os.path.join(run_dir, "preliminary.csv")), 0.0)
     truth = sr.read_csv(os.path.join(run_dir, "crossings.csv"))
     belt_end, bar = first_forward(truth, 0.0), first_forward(truth, BAR)
     v_pr = sum(r["vx"] for r in preliminary.values()) / len(preliminary)
-    worst = {}
+    worst, errors = {}, []
     for model in ("linescan", "idealcv"):
         rows = sr.read_csv(os.path.join(run_dir, model + ".csv"))
         sr.check(sorted(r["id"] for r in rows) == sorted(belt_end), "%s: not one prediction per body" % model)
@@ -46,10 +51,14 @@ def check_predictions(run_dir):
         for p in rows:
             c = belt_end[p["id"]]
             what = "%s body %d" % (model, p["id"])
+            seen = dict(c)
+            if model == "linescan" and noise_sd:
+                seen["t"], seen["y"] = p["t_exit"], p["y_exit"]  # checked against c over all bodies below
+                errors += [(c["t"] - p["t_exit"]) * v_pr, p["y_exit"] - c["y"]]
             for column in ("t", "y", "vx", "vy"):
-                close(p[column + "_exit" if column in ("t", "y") else column], c[column], 1e-9, what + " " + column)
+                close(p[column + "_exit" if column in ("t", "y") else column], seen[column], 1e-9, what + " " + column)
             if model == "linescan":
-                t_bar, y_bar = c["t"] + BAR / v_pr, c["y"]
+                t_bar, y_bar = seen["t"] + BAR / v_pr, seen["y"]
             else:
                 t_bar, y_bar = c["t"] + BAR / c["vx"], c["y"] + c["vy"] * BAR / c["vx"]
             close(p["t_bar"], t_bar, 2e-9, what + " t_bar")
@@ -67,6 +76,14 @@ def check_predictions(run_dir):
                          "%s misses the bar crossing: dt %.2e s, dy %.2e m" %
                          (what, actual["t"] - p["t_bar"], actual["y"] - p["y_bar"]))
     sr.check(worst["idealcv"] < worst["linescan"], "ideal CV is not closer to the truth than line scan: %s" % worst)
+    if noise_sd:
+        n = len(errors)
+        mean, sd = sum(errors) / n, math.sqrt(sum(e * e for e in errors) / n)
+        # about 120 components: standard errors 0.09 SD (mean) and 6.5 % (SD); bounds at 4 of them
+        sr.check(n >= 80, "noise: only %d error components" % n)
+        sr.check(abs(mean) < 4 * noise_sd / math.sqrt(n), "noise: mean centroid error %.3g m, expected 0" % mean)
+        sr.check(0.74 * noise_sd < sd < 1.26 * noise_sd, "noise: centroid error SD %.3g m, expected %g" % (sd, noise_sd))
+        print("line-scan centroid error: %d components, mean %.2e m, SD %.3e m (set %g)" % (n, mean, sd, noise_sd))
     print("v_pr %.6f m/s; largest |actual - predicted| at the bar: line scan %.3e s, ideal CV %.3e s" %
           (v_pr, worst["linescan"], worst["idealcv"]))
 
@@ -89,6 +106,8 @@ BAD_ARGUMENTS = (
     ("idealcv file p.csv actuator gravity", "actuator gravity (fix gravity) does not drive valves"),
     ("idealcv file p.csv nozzles 0 -0.09 0.09", "nozzles expects N >= 1 and y_lo < y_hi"),
     ("idealcv file p.csv speed 3", "unknown keyword 'speed'"),
+    ("idealcv file p.csv noise 0.001 1", "keyword 'noise' is the line-scan camera's centroid error"),
+    ("linescan 1.0 file p.csv noise 0.001 -2", "keyword 'noise' expects a seed > 0, got '-2'"),
 )
 
 
@@ -96,13 +115,16 @@ def check_bad_input(args):
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/predict", BAD_ARGUMENTS, files=("malformed.csv",))
 
 
-def check_example(args):
-    run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",))
-    check_predictions(run_dir)
+def check_example(args, noise_sd=0.0):
+    variables = {"noise": noise_sd} if noise_sd else None
+    run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",),
+                              variables=variables)
+    check_predictions(run_dir, noise_sd)
     if args.np > 1:
         sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: sr.run_scene(
-            args, EXAMPLE, "in.predict", "np1", files=("belt.stl",))[0])
+            args, EXAMPLE, "in.predict", "np1", files=("belt.stl",), variables=variables)[0])
 
 
 if __name__ == "__main__":
-    sr.run_scenes(__doc__, {"example": check_example, "bad_input": check_bad_input})
+    sr.run_scenes(__doc__, {"example": check_example, "noise": lambda args: check_example(args, 1.0e-3),
+                            "bad_input": check_bad_input})
