@@ -18,8 +18,6 @@ class CentroidError {
   /// Throws std::invalid_argument unless sd is finite and >= 0.
   CentroidError(double sd, std::uint64_t seed);
 
-  double sd() const { return sd_; }
-
   /// The error (dx, dy) of the detection of `body` in the frame taken at `time` [s], which
   /// counts to the nanosecond (frame files print times so). Throws std::invalid_argument for a
   /// time that is not finite or beyond 9e9 s.

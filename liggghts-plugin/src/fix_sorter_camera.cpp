@@ -302,15 +302,17 @@ void FixSorterCamera::take_frame(long frame, double lookahead) {
 
 std::vector<double> FixSorterCamera::sightings(long frame, double lookahead) {
   bodies_.update();
+  const double time = frame_time(frame);
   std::vector<double> rows;
   for (const BodyState &body : bodies_.bodies()) {
     if (!(body.mask & groupbit)) continue;
     const double x = body.x[0] + body.v[0] * lookahead;
     const double y = body.x[1] + body.v[1] * lookahead;
     if (x < x_lo_ || x > x_hi_ || y < y_lo_ || y > y_hi_) continue;
-    const std::array<double, 2> offset = centroid_error_.offset(frame_time(frame), body.tag);
-    rows.insert(rows.end(), {x + offset[0], y + offset[1], static_cast<double>(colours_.colour_class(body.type)), body.hi[0] - body.lo[0],
-                             body.hi[1] - body.lo[1], static_cast<double>(body.tag), body.v[0], body.v[1]});
+    const std::array<double, 2> offset = centroid_error_.offset(time, body.tag);
+    rows.insert(rows.end(), {x + offset[0], y + offset[1], static_cast<double>(colours_.colour_class(body.type)),
+                             body.hi[0] - body.lo[0], body.hi[1] - body.lo[1], static_cast<double>(body.tag),
+                             body.v[0], body.v[1]});
   }
   return rows;
 }
