@@ -2,6 +2,7 @@
 """Runs small LIGGGHTS scenes through sorter-liggghts for the plugin's scene tests."""
 import argparse
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -99,6 +100,22 @@ def sorted_lines(path):
     with open(path) as f:
         lines = f.read().splitlines()
     return [lines[0]] + sorted(lines[1:])
+
+
+def centroid_error_problems(errors, sd, sd_tolerance, what):
+    """(mean, SD, messages) of a sample of centroid errors (x and y components pooled) against
+    N(0, sd): a message for fewer than 80 components, a mean beyond 4 of its standard errors,
+    or an SD outside sd (1 -+ sd_tolerance)."""
+    n = len(errors)
+    if n < 80:
+        return None, None, ["%s: only %d error components to test" % (what, n)]
+    mean, sample_sd = sum(errors) / n, math.sqrt(sum(e * e for e in errors) / n)
+    problems = []
+    if not abs(mean) < 4 * sd / math.sqrt(n):
+        problems.append("%s: mean centroid error %.3g m, expected 0" % (what, mean))
+    if not (1 - sd_tolerance) * sd < sample_sd < (1 + sd_tolerance) * sd:
+        problems.append("%s: centroid error SD %.3g m, expected %g" % (what, sample_sd, sd))
+    return mean, sample_sd, problems
 
 
 def check(condition, message):

@@ -376,13 +376,10 @@ def cmd_noise(runner, _args):
 
     offsets = noisy_offsets(runs["noise_np1"])
     errors = [d for pair in offsets.values() for d in pair]
-    n = len(errors)
-    mean = sum(errors) / n
-    sd = math.sqrt(sum(e * e for e in errors) / n)
-    # n is about 100: the SD's standard error is 7 %, the mean's NOISE_SD / 10; bounds at 4 of them.
-    check(n >= 80, f"noise: only {n} error components to test")
-    check(abs(mean) < 4 * NOISE_SD / math.sqrt(n), f"noise: mean offset {mean:.3g} m, expected 0")
-    check(0.7 * NOISE_SD < sd < 1.3 * NOISE_SD, f"noise: offset SD {sd:.3g} m, expected {NOISE_SD:g}")
+    # about 110 components: the SD's standard error is 7 %, the mean's NOISE_SD / 10; bounds at 4 of them.
+    mean, sd, problems = scene_runner.centroid_error_problems(errors, NOISE_SD, 0.3, "noise")
+    for problem in problems:
+        check(False, problem)
     other = noisy_offsets(runs["noise_seed6"])
     check(other.keys() == offsets.keys(), "noise: another seed changed which bodies are seen")
     check(all(other[key] != offsets[key] for key in offsets), "noise: another seed repeated an offset")
@@ -392,7 +389,8 @@ def cmd_noise(runner, _args):
         fast = runs["noise_np1"] / "exchange" / f"frame_{3 * k:08d}.txt"
         check(path.read_text().splitlines()[1:] == fast.read_text().splitlines()[1:],
               f"noise: 100 Hz frame {k} is not the 300 Hz frame {3 * k} at the same time")
-    print(f"noise: {n} error components, mean {mean:.2e} m, SD {sd:.3e} m (set {NOISE_SD:g})")
+    if not problems:
+        print(f"noise: {len(errors)} error components, mean {mean:.2e} m, SD {sd:.3e} m (set {NOISE_SD:g})")
     finish("noise")
 
 

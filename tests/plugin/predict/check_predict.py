@@ -13,7 +13,6 @@ noise      the example with the line-scan camera's centroid error (-var noise 1 
            mean 0 and SD 1 mm over the bodies; t_bar, y_bar follow from the crossing seen; ideal CV
            as without. With --np 2: the same files as on one rank.
 bad_input  wrong arguments stop with an error that names the style and the mistake"""
-import math
 import os
 import sys
 
@@ -77,13 +76,11 @@ def check_predictions(run_dir, noise_sd=0.0):
                          (what, actual["t"] - p["t_bar"], actual["y"] - p["y_bar"]))
     sr.check(worst["idealcv"] < worst["linescan"], "ideal CV is not closer to the truth than line scan: %s" % worst)
     if noise_sd:
-        n = len(errors)
-        mean, sd = sum(errors) / n, math.sqrt(sum(e * e for e in errors) / n)
-        # about 120 components: standard errors 0.09 SD (mean) and 6.5 % (SD); bounds at 4 of them
-        sr.check(n >= 80, "noise: only %d error components" % n)
-        sr.check(abs(mean) < 4 * noise_sd / math.sqrt(n), "noise: mean centroid error %.3g m, expected 0" % mean)
-        sr.check(0.74 * noise_sd < sd < 1.26 * noise_sd, "noise: centroid error SD %.3g m, expected %g" % (sd, noise_sd))
-        print("line-scan centroid error: %d components, mean %.2e m, SD %.3e m (set %g)" % (n, mean, sd, noise_sd))
+        # about 100 components: standard errors 0.1 SD (mean) and 7 % (SD); bounds at 4 of them
+        mean, sd, problems = sr.centroid_error_problems(errors, noise_sd, 0.26, "noise")
+        sr.check(not problems, "; ".join(problems))
+        print("line-scan centroid error: %d components, mean %.2e m, SD %.3e m (set %g)" %
+              (len(errors), mean, sd, noise_sd))
     print("v_pr %.6f m/s; largest |actual - predicted| at the bar: line scan %.3e s, ideal CV %.3e s" %
           (v_pr, worst["linescan"], worst["idealcv"]))
 
