@@ -36,7 +36,7 @@ list(REMOVE_ITEM SORTER_PLUGIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/launcher.
 add_library(sorter_liggghts_plugin STATIC ${SORTER_PLUGIN_SOURCES})
 target_include_directories(sorter_liggghts_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${SORTER_STYLE_DIR})
 target_compile_definitions(sorter_liggghts_plugin PUBLIC SORTER_LIGGGHTS_VERSION="${SORTER_LIGGGHTS_VERSION}")
-target_link_libraries(sorter_liggghts_plugin PUBLIC LIGGGHTS::LIGGGHTS sorter::exchange ${CMAKE_DL_LIBS})
+target_link_libraries(sorter_liggghts_plugin PUBLIC LIGGGHTS::LIGGGHTS sorter::exchange sorter::tracking ${CMAKE_DL_LIBS})
 sorter_target_warnings(sorter_liggghts_plugin)
 
 add_executable(sorter-liggghts src/launcher.cpp)

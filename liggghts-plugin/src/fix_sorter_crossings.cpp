@@ -41,6 +41,15 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
     if (args.is(iarg, "file")) {
       filename = args.text(iarg + 1, "file", "a file name");
       iarg += 2;
+    } else if (args.is(iarg, "jets")) {
+      sorter::tracking::JetPlane jet;
+      jet.x = args.number(iarg + 1, "jets (x where the jets' axes meet the mean flight path)");
+      jet.z = args.number(iarg + 2, "jets (the height there)");
+      jet.dir_x = args.number(iarg + 3, "jets (x component of the jets' direction)");
+      jet.dir_z = args.number(iarg + 4, "jets (z component of the jets' direction)");
+      if (!(jet.dir_z > 0.0)) args.fail("jets expects a direction that blows upwards (DZ > 0)");
+      jets_.push_back(jet);
+      iarg += 5;
     } else if (args.is(iarg, "flush")) {
       flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
@@ -52,7 +61,7 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
   }
   if (filename.empty()) args.fail("expects the keyword 'file FILE'");
 
-  step_ = std::make_unique<StepCrossings>(dim_, planes_);
+  step_ = std::make_unique<StepCrossings>(dim_, planes_, jets_);
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
 }
 
@@ -100,12 +109,16 @@ void FixSorterCrossings::flush() {
   FILE *out = file_->stream();
   if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kT, kClump, kId, kPlane});
-  static const char dims[] = "xyz";
+  static const char *const dims[] = {"x", "y", "z"};
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%c,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
-                 row[kClump], row[kType], row[kColour], dims[dim_], planes_[static_cast<std::size_t>(row[kPlane])],
-                 row[kDirection], row[kT], row[kX], row[kY], row[kZ], row[kVx], row[kVy], row[kVz]);
+    // A jets' plane is written as dim "jets" at the x where its axes meet the mean flight path.
+    const std::size_t plane = static_cast<std::size_t>(row[kPlane]);
+    const bool jet = plane >= planes_.size();
+    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%s,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
+                 row[kClump], row[kType], row[kColour], jet ? "jets" : dims[dim_],
+                 jet ? jets_[plane - planes_.size()].x : planes_[plane], row[kDirection], row[kT], row[kX], row[kY],
+                 row[kZ], row[kVx], row[kVy], row[kVz]);
   }
   std::fflush(out);
 }

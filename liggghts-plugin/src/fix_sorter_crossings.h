@@ -38,6 +38,7 @@ class FixSorterCrossings : public Fix {
   ColourClasses colours_;
   int dim_ = 0;
   std::vector<double> planes_;
+  std::vector<sorter::tracking::JetPlane> jets_;  // keyword jets: the plane the valves blow in
   int flush_every_ = 1000;
   std::unique_ptr<RootCsvFile> file_;
   std::unique_ptr<StepCrossings> step_;

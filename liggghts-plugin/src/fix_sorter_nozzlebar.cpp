@@ -288,6 +288,13 @@ int FixSorterNozzlebar::valve_at(double y) const {
   return static_cast<int>(std::min<double>(std::max(index, 0.0), p.valves - 1));
 }
 
+std::optional<sorter::tracking::JetPlane> FixSorterNozzlebar::jet_plane() const {
+  const auto &p = bar_->placement();
+  const bool along_y = std::abs(p.axis[0]) < 1e-12 && std::abs(p.axis[2]) < 1e-12;
+  if (!along_y || std::abs(p.direction[1]) > 1e-12 || !(p.direction[2] > 0.0)) return std::nullopt;
+  return sorter::tracking::JetPlane{p.origin[0], p.origin[2], p.direction[0], p.direction[2]};
+}
+
 void FixSorterNozzlebar::schedule_opening(int valve, double t_open, double t_close) {
   if (valve < 0 || valve >= bar_->valves())
     fail_one("valve " + std::to_string(valve) + " does not exist (valves 0 to " + std::to_string(bar_->valves() - 1) + ")");

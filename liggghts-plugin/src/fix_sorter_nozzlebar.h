@@ -46,6 +46,7 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   int valve_count() const override;
   int valve_at(double y) const override;
   void schedule_opening(int valve, double t_open, double t_close) override;
+  std::optional<sorter::tracking::JetPlane> jet_plane() const override;
 
  private:
   void parse_shape(const class FixArgs &args, int i);

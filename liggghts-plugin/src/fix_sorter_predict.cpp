@@ -16,6 +16,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -64,10 +67,24 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
       actuator_id_ = args.text(iarg + 1, "actuator", "the ID of a valve fix (sorter/nozzlebar)");
       iarg += 2;
     } else if (args.is(iarg, "belt_end")) {
-      belt_end_x_ = args.number(iarg + 1, "belt_end");
+      flight_.belt_end_x = args.number(iarg + 1, "belt_end");
       iarg += 2;
     } else if (args.is(iarg, "bar")) {
-      bar_x_ = args.number(iarg + 1, "bar");
+      flight_.jets.x = args.number(iarg + 1, "bar");
+      iarg += 2;
+    } else if (args.is(iarg, "jets")) {
+      flight_.jets.z = args.number(iarg + 1, "jets (the height where the jets' axes meet the mean path at the bar)");
+      flight_.jets.dir_x = args.number(iarg + 2, "jets (x component of the jets' direction)");
+      flight_.jets.dir_z = args.number(iarg + 3, "jets (z component of the jets' direction)");
+      if (!(flight_.jets.dir_z > 0.0)) args.fail("jets expects a direction that blows upwards (DZ > 0)");
+      iarg += 4;
+    } else if (args.is(iarg, "release_z")) {
+      flight_.release_z = args.number(iarg + 1, "release_z");
+      release_given_ = true;
+      iarg += 2;
+    } else if (args.is(iarg, "gravity")) {
+      flight_.gravity = args.number(iarg + 1, "gravity");
+      if (!(flight_.gravity >= 0.0)) args.fail("gravity expects g >= 0 (it acts along -z)");
       iarg += 2;
     } else if (args.is(iarg, "duration")) {
       duration_ = args.number(iarg + 1, "duration");
@@ -97,10 +114,20 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
     }
   }
   if (filename.empty()) args.fail("expects the keyword 'file FILE' (every prediction is written there)");
-  if (!(bar_x_ > belt_end_x_)) args.fail("the bar must lie downstream of the belt end (bar > belt_end)");
+  if (!(flight_.jets.x > flight_.belt_end_x)) args.fail("the bar must lie downstream of the belt end (bar > belt_end)");
+  if (model_ == Model::LineScan && flight_.jets.dir_x != 0.0 && !release_given_)
+    args.fail("linescan with tilted jets expects 'release_z Z': the height at which the mean flight path leaves "
+              "the belt, whose crossing of the jets the line scan predicts");
+  if (model_ == Model::IdealCV && release_given_)
+    args.fail("keyword 'release_z' is the line scan's assumption; idealcv flies from each body's own height");
   if (nozzles_given && !actuator_id_.empty())
     args.fail("nozzles and actuator exclude each other: with an actuator, its valves decide the nozzle");
 
+  try {
+    flight_.validate();
+  } catch (const std::invalid_argument &e) {
+    args.fail((std::string("keywords bar, jets, belt_end, release_z, gravity: ") + e.what()).c_str());
+  }
   if (!speed_file.empty()) linescan_speed_ = read_linescan_speed(speed_file);
 
   vector_flag = 1;
@@ -108,7 +135,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   global_freq = 1;
   extvector = 1;
 
-  step_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_});
+  step_ = std::make_unique<StepCrossings>(0, std::vector<double>{flight_.belt_end_x});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
 }
 
@@ -120,7 +147,7 @@ double FixSorterPredict::read_linescan_speed(const std::string &path) {
   std::string problem;
   if (comm->me == 0) {
     try {
-      const BeltEndSpeed measured = mean_crossing_speed(path, belt_end_x_);
+      const BeltEndSpeed measured = mean_crossing_speed(path, flight_.belt_end_x);
       speed = measured.mean_vx;
       if (!(speed > 0.0)) problem = path + ": the mean belt-end speed is " + std::to_string(speed) + ", not > 0";
       else if (screen)
@@ -151,6 +178,32 @@ void FixSorterPredict::init() {
     error->all(FLERR, ("Fix sorter/predict: actuator " + actuator_id_ + " (fix " + modify->fix[index]->style +
                        ") does not drive valves; use a sorter/nozzlebar fix")
                           .c_str());
+  check_actuator_jets();
+}
+
+// The openings are timed for the plane of the keywords bar and jets: refuse an actuator whose
+// jets blow in another one (a hook that moved the bar but not the predictor, say).
+void FixSorterPredict::check_actuator_jets() const {
+  const std::optional<sorter::tracking::JetPlane> blown = actuator_->jet_plane();
+  const sorter::tracking::JetPlane &timed = flight_.jets;
+  const auto describe = [](const sorter::tracking::JetPlane &p) {
+    char text[160];
+    std::snprintf(text, sizeof text, "through x = %.6g, z = %.6g along (%.6g, 0, %.6g)", p.x, p.z, p.dir_x, p.dir_z);
+    return std::string(text);
+  };
+  if (!blown)
+    error->all(FLERR, ("Fix sorter/predict: actuator " + actuator_id_ +
+                       " is not a bar along y with jets in the x-z plane; the predictors time openings only for such")
+                          .c_str());
+  const double length = std::hypot(timed.dir_x, timed.dir_z), blown_length = std::hypot(blown->dir_x, blown->dir_z);
+  const double sine = (timed.dir_x * blown->dir_z - timed.dir_z * blown->dir_x) / (length * blown_length);
+  const double offset = timed.signed_distance(blown->x, blown->z) / length;
+  // 10 micrometres and 1e-5 rad: the 6 digits that scripts/make-geometry writes, with room to spare.
+  if (std::abs(sine) > 1e-5 || std::abs(offset) > 1e-5)
+    error->all(FLERR, ("Fix sorter/predict: the openings are timed for the plane " + describe(timed) +
+                       " (keywords bar and jets), but the jets of actuator " + actuator_id_ + " blow in the plane " +
+                       describe(*blown) + "; give sorter/predict the jets' height and direction")
+                          .c_str());
 }
 
 void FixSorterPredict::post_force(int) {
@@ -171,27 +224,27 @@ int FixSorterPredict::nozzle_at(double y) const {
   return static_cast<int>(std::min(std::max(index, 0.0), static_cast<double>(nozzles_ - 1)));
 }
 
-// DESIGN §4, with the belt end at x = belt_end and the bar at x = bar:
-//   line scan: t = t0 + (bar - belt_end) / v_pr,  y = y0
-//   ideal CV:  t = t0 + (bar - belt_end) / vx,    y = y0 + vy (bar - belt_end) / vx
+// Both fly the body from its belt-end crossing to the plane of the jets (docs/separation.md);
+// for vertical jets that is DESIGN §4's plane x = bar:
+//   line scan: the scene's mean flight path at v_pr from release_z: t = t0 + (bar - belt_end) / v_pr
+//              for a plane through the path's aim point, y = y0;
+//   ideal CV:  the body's own centre and velocity at the belt end, in free fall beyond it.
 // The line-scan camera sees (t0, y0) with its centroid error (dx, dy): its image rows are lines
 // of the belt at v_pr, so a centroid dx downstream of the body's is a crossing dx / v_pr earlier.
 void FixSorterPredict::predict(const BodyState &body, double t0, const double *x0, const double *v0) {
-  const double distance = bar_x_ - belt_end_x_;
-  double t_bar = 0.0, y_bar = 0.0;
+  std::optional<sorter::tracking::FlightState> at;
   double t_seen = t0, y_seen = x0[1];
   if (model_ == Model::LineScan) {
     const std::array<double, 2> offset = linescan_error_.offset(t0, body.tag);
     t_seen = t0 - offset[0] / linescan_speed_;
     y_seen = x0[1] + offset[1];
-    t_bar = t_seen + distance / linescan_speed_;
-    y_bar = y_seen;
+    at = flight_.meet_jets(t_seen, flight_.belt_end_x, y_seen, linescan_speed_, 0.0);
   } else {
-    if (!(v0[0] > 0.0)) return;  // cannot happen for a forward crossing; no straight line to the bar
-    const double flight = distance / v0[0];
-    t_bar = t0 + flight;
-    y_bar = x0[1] + v0[1] * flight;
+    at = sorter::tracking::meet_jet_plane({t0, x0[0], x0[1], x0[2], v0[0], v0[1], v0[2]}, flight_.jets,
+                                          flight_.gravity);
   }
+  if (!at) return;  // a path that never meets the jets (a body crossing the belt end backwards, say)
+  const double t_bar = at->t, y_bar = at->y;
   const int colour = colours_.colour_class(body.type);
   const int nozzle = nozzle_at(y_bar);
   const double t_open = t_bar - 0.5 * duration_, t_close = t_bar + 0.5 * duration_;

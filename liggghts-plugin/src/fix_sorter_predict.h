@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fix ID group sorter/predict linescan V|from FILE | idealcv  file FILE [actuator FIX-ID] [keyword value ...]
-// The line-scan and ideal constant-velocity predictors of DESIGN §4: at a body's belt-end
-// crossing, predict when and where it meets the nozzle bar, and for a reject-colour body open
-// its valve around that time through a ValveActuator (sorter/nozzlebar).
+// The line-scan and ideal constant-velocity predictors: at a body's belt-end crossing, predict
+// when and where it meets the plane of the jets (sorter::tracking::meet_jet_plane), and for a
+// reject-colour body open its valve around that time through a ValveActuator (sorter/nozzlebar).
 #ifdef FIX_CLASS
 
 FixStyle(sorter/predict,FixSorterPredict)
@@ -17,6 +17,8 @@ FixStyle(sorter/predict,FixSorterPredict)
 #include "fix.h"
 #include "root_csv_file.h"
 #include "step_crossings.h"
+
+#include "sorter/tracking/flight.h"
 
 #include <memory>
 #include <set>
@@ -47,13 +49,16 @@ class FixSorterPredict : public Fix {
   double read_linescan_speed(const std::string &path);
   void predict(const BodyState &body, double t0, const double *x0, const double *v0);
   int nozzle_at(double y) const;
+  void check_actuator_jets() const;
   void flush();
 
   Model model_ = Model::IdealCV;
   double linescan_speed_ = 0.0;  // v_pr [m/s]
   sorter::camera::CentroidError linescan_error_{0.0, 1};  // keyword noise
-  double belt_end_x_ = 0.0;
-  double bar_x_ = 0.075;
+  // bar_x, and with the keyword jets the height and direction of the jets' axes there; the
+  // belt end, the line scan's release height and gravity (keywords belt_end, release_z, gravity).
+  sorter::tracking::BeltFlight flight_;
+  bool release_given_ = false;
   double duration_ = 0.005;      // valve activation d [s]
   std::string actuator_id_;
   ValveActuator *actuator_ = nullptr;

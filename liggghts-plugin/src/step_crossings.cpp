@@ -21,12 +21,23 @@ void StepCrossings::check_scene(LAMMPS *lmp, const char *style) {
 void StepCrossings::detect(const BodyAccess &bodies, int groupbit, double dt, double t_end) {
   found_.clear();
   fraction_.clear();
+  const int n_planes = static_cast<int>(planes_.size());
+  const int n_all = n_planes + static_cast<int>(jets_.size());
   for (const BodyState &b : bodies.bodies()) {
     if (!(b.mask & groupbit)) continue;
-    const double start = b.x[dim_] - dt * b.v[dim_];
-    for (int p = 0; p < static_cast<int>(planes_.size()); ++p) {
-      const double before = start - planes_[p];
-      const double after = b.x[dim_] - planes_[p];
+    double start[3];
+    for (int k = 0; k < 3; ++k) start[k] = b.x[k] - dt * b.v[k];
+    for (int p = 0; p < n_all; ++p) {
+      // Signed distances before and after the step: along dim, or from a jets' plane.
+      double before, after;
+      if (p < n_planes) {
+        before = start[dim_] - planes_[p];
+        after = b.x[dim_] - planes_[p];
+      } else {
+        const sorter::tracking::JetPlane &jet = jets_[p - n_planes];
+        before = jet.signed_distance(start[0], start[2]);
+        after = jet.signed_distance(b.x[0], b.x[2]);
+      }
       if ((before < 0.0) == (after < 0.0)) continue;
       const double f = before / (before - after);
       PlaneCrossing c{};
@@ -35,7 +46,7 @@ void StepCrossings::detect(const BodyAccess &bodies, int groupbit, double dt, do
       c.direction = after >= 0.0 ? 1 : -1;
       c.t = t_end - (1.0 - f) * dt;
       for (int k = 0; k < 3; ++k) c.x[k] = b.x[k] - (1.0 - f) * dt * b.v[k];
-      c.x[dim_] = planes_[p];
+      if (p < n_planes) c.x[dim_] = planes_[p];
       found_.push_back(c);
       fraction_.push_back(f);
     }

@@ -14,22 +14,26 @@
 
 #include "body_access.h"
 
+#include "sorter/tracking/flight.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
 
 struct PlaneCrossing {
   BodyState body;  // the body at the end of the step (x, v as in post_force)
-  int plane;       // index in the list of planes
+  int plane;       // index in the list of planes, then of the jets' planes
   int direction;   // +1 towards larger coordinate, -1 towards smaller
   double t;        // time of the crossing
-  double x[3];     // centre of mass at the crossing (x[dim] is the plane's coordinate)
+  double x[3];     // centre of mass at the crossing (x[dim] is an axis plane's coordinate)
   double v[3];     // centre-of-mass velocity at the crossing (set by complete())
 };
 
 class StepCrossings {
  public:
-  StepCrossings(int dim, std::vector<double> planes) : dim_(dim), planes_(std::move(planes)) {}
+  // The planes dim = c for every c of `planes`, then the jets' planes (tilted about y).
+  StepCrossings(int dim, std::vector<double> planes, std::vector<sorter::tracking::JetPlane> jets = {})
+      : dim_(dim), planes_(std::move(planes)), jets_(std::move(jets)) {}
 
   // For the using fix's init(): stops with an error naming `style` if the scene lacks what the
   // crossings need (an atom map, to find the crossing bodies again at the end of the step).
@@ -45,6 +49,7 @@ class StepCrossings {
  private:
   int dim_;
   std::vector<double> planes_;
+  std::vector<sorter::tracking::JetPlane> jets_;
   std::vector<PlaneCrossing> found_;
   std::vector<double> fraction_;  // where in the step each crossing happened (0 start, 1 end)
 };

@@ -4,6 +4,10 @@
 #ifndef LMP_SORTER_VALVE_ACTUATOR_H
 #define LMP_SORTER_VALVE_ACTUATOR_H
 
+#include "sorter/tracking/flight.h"
+
+#include <optional>
+
 namespace LAMMPS_NS {
 
 class ValveActuator {
@@ -20,6 +24,10 @@ class ValveActuator {
   // before the current time is applied from now on and counted as late; one that has ended
   // already is counted as late and dropped. A valve outside 0..valve_count()-1 is an error.
   virtual void schedule_opening(int valve, double t_open, double t_close) = 0;
+
+  // The plane that holds the jets' axes, for a bar along y with jets in the x-z plane: whoever
+  // times the openings checks that it times them for this plane. Nothing for other placements.
+  virtual std::optional<sorter::tracking::JetPlane> jet_plane() const = 0;
 };
 
 }  // namespace LAMMPS_NS

@@ -8,6 +8,7 @@ sorter_add_catch_test(test_tracker_kalman_filter SOURCES test_kalman_filter.cpp 
 sorter_add_catch_test(test_tracker_assignment SOURCES test_assignment.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_association SOURCES test_association.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_track_manager SOURCES test_track_manager.cpp LIBS sorter::tracking)
+sorter_add_catch_test(test_tracker_flight SOURCES test_flight.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_prediction SOURCES test_prediction.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_options SOURCES test_options.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_tracker SOURCES test_tracker.cpp LIBS sorter::tracking)

@@ -13,7 +13,7 @@ TEST_CASE("defaults follow DESIGN", "[options]") {
   const DaemonOptions o = parse_command_line({"replay", "frames"});
   CHECK(o.mode == Mode::replay);
   CHECK(o.directory == "frames");
-  CHECK(o.tracker.bar.x == 0.075);
+  CHECK(o.tracker.flight.jets.x == 0.075);
   CHECK(o.tracker.management.window_x_max == 0.0);
   CHECK(o.tracker.bar.nozzles == 16);
   CHECK(o.tracker.bar.y_min == -0.09);
@@ -36,7 +36,7 @@ TEST_CASE("options are parsed in both spellings", "[options]") {
                                               "--commands=c.csv", "--timeout", "5", "--quiet"});
   CHECK(o.mode == Mode::serve);
   CHECK(o.directory == "exch");
-  CHECK(o.tracker.bar.x == 0.08);
+  CHECK(o.tracker.flight.jets.x == 0.08);
   CHECK(o.tracker.management.window_x_max == -0.001);
   CHECK(o.tracker.bar.nozzles == 8);
   CHECK(o.tracker.bar.y_min == -0.05);
@@ -52,6 +52,24 @@ TEST_CASE("options are parsed in both spellings", "[options]") {
   CHECK(o.commands_path == "c.csv");
   CHECK(o.timeout == 5.0);
   CHECK(o.quiet);
+}
+
+TEST_CASE("the jets' plane and the flight to it", "[options]") {
+  const DaemonOptions vertical = parse_command_line({"replay", "d"});
+  CHECK(vertical.tracker.flight.jets.dir_x == 0.0);  // the paper's plane x = bar
+  CHECK(vertical.tracker.flight.jets.dir_z == 1.0);
+  CHECK(vertical.tracker.flight.gravity == 9.81);
+  const DaemonOptions o = parse_command_line({"replay", "d", "--aim-z", "-0.0265", "--jet-dir-x", "0.608",
+                                              "--jet-dir-z", "0.794", "--release-z", "0.001", "--belt-end-x", "0.01",
+                                              "--gravity", "9.8"});
+  CHECK(o.tracker.flight.jets.z == -0.0265);
+  CHECK(o.tracker.flight.jets.dir_x == 0.608);
+  CHECK(o.tracker.flight.jets.dir_z == 0.794);
+  CHECK(o.tracker.flight.release_z == 0.001);
+  CHECK(o.tracker.flight.belt_end_x == 0.01);
+  CHECK(o.tracker.flight.gravity == 9.8);
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--jet-dir-z", "-1"}), Catch::Contains("--jet-dir-z"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--gravity", "-9.81"}), Catch::Contains("--gravity"));
 }
 
 TEST_CASE("bad command lines are refused with the offending argument", "[options]") {

@@ -24,15 +24,32 @@ TEST_CASE("nozzle index is floor((y + 0.09) / p) clamped", "[prediction]") {
 
 TEST_CASE("bar crossing from the last filtered state", "[prediction]") {
   const NozzleBar bar;
+  const BeltFlight vertical_jets;
   // t = 0.2 + (0.075 + 0.002) / 1.1 = 0.27; y = 0.01 + 0.05 * 0.07 = 0.0135.
-  const auto c = predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 1.1, 0.05}, bar, 0.05);
+  const auto c = predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 1.1, 0.05}, bar, vertical_jets, 0.05);
   REQUIRE(c);
   CHECK(c->t == Approx(0.27));
   CHECK(c->y == Approx(0.0135));
   CHECK(c->nozzle == 9);  // (0.0135 + 0.09) / 0.01125 = 9.2
-  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 0.01, 0.0}, bar, 0.05));
-  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, -1.0, 0.0}, bar, 0.05));
-  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, std::nan(""), 1.0, 0.0}, bar, 0.05));
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 0.01, 0.0}, bar, vertical_jets, 0.05));
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, 0.01, -1.0, 0.0}, bar, vertical_jets, 0.05));
+  CHECK_FALSE(predict_bar_crossing(ExitState{0.2, -0.002, std::nan(""), 1.0, 0.0}, bar, vertical_jets, 0.05));
+}
+
+TEST_CASE("with tilted jets the tracker times the opening for their plane", "[prediction]") {
+  // Jets along (0.6, 0.8) through the aim point (0.075, -0.0265); the body rides the belt at
+  // 1.0 m/s to x = 0, leaves it at z = 0.001 and falls. Its path meets the plane after
+  // s = (-b + sqrt(b^2 - 4ac)) / 2a with a = 0.6 g / 2, b = 0.8, c = -0.8 * 0.075 - 0.6 * 0.0275:
+  // s = 0.0749561 s after the belt end, 0.010 s after the last measurement at x = -0.010.
+  BeltFlight flight;
+  flight.jets = JetPlane{0.075, -0.0265, 0.6, 0.8};
+  flight.release_z = 0.001;
+  const auto c = predict_bar_crossing(ExitState{0.5, -0.010, 0.02, 1.0, 0.1}, NozzleBar{}, flight, 0.05);
+  REQUIRE(c);
+  CHECK(c->t == Approx(0.5 + 0.010 + 0.0749561).margin(1e-7));
+  CHECK(c->y == Approx(0.02 + 0.1 * (0.010 + 0.0749561)).margin(1e-8));
+  // Earlier than the vertical plane x = 0.075 would say, by 0.044 mm of flight at 1 m/s.
+  CHECK(c->t < 0.5 + 0.010 + 0.075);
 }
 
 TEST_CASE("valves open d/2 either side, only for the eject colour", "[prediction]") {
@@ -71,6 +88,6 @@ TEST_CASE("the neighbour valve opens near a border when asked", "[prediction]") 
 TEST_CASE("bad valve parameters are refused", "[prediction]") {
   CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.0, 1, 0.0}, NozzleBar{}), std::invalid_argument);
   CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.005, 1, -1.0}, NozzleBar{}), std::invalid_argument);
-  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.075, 0.09, -0.09, 16}), std::invalid_argument);
-  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.075, -0.09, 0.09, 0}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.09, -0.09, 16}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{-0.09, 0.09, 0}), std::invalid_argument);
 }

@@ -5,6 +5,7 @@ add_library(sorter_tracking STATIC
   src/assignment.cpp
   src/association.cpp
   src/track_manager.cpp
+  src/flight.cpp
   src/prediction.cpp
   src/tracker.cpp
   src/options.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <stdexcept>
 
 #include "sorter/exchange/text_format.h"
 
@@ -71,8 +72,20 @@ auto path_option(const char* name, Get get, const char* help) {
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
       // Geometry and valves (DESIGN §2, §4).
-      number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.bar.x; },
-                    "x of the nozzle-bar plane, behind the belt end at x = 0"),
+      number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.x; },
+                    "x where the jets' axes meet the mean flight path, behind the belt end"),
+      number_option("--aim-z", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.z; },
+                    "height of the mean flight path at --bar-x (irrelevant for vertical jets)"),
+      number_option("--jet-dir-x", "D", [](auto& o) -> auto& { return o.tracker.flight.jets.dir_x; },
+                    "x component of the jets' direction (0: vertical jets, the plane x = --bar-x)"),
+      number_option("--jet-dir-z", "D", [](auto& o) -> auto& { return o.tracker.flight.jets.dir_z; },
+                    "z component of the jets' direction, > 0 (any length: only the angle counts)"),
+      number_option("--belt-end-x", "M", [](auto& o) -> auto& { return o.tracker.flight.belt_end_x; },
+                    "x of the belt end, where the flight begins"),
+      number_option("--release-z", "M", [](auto& o) -> auto& { return o.tracker.flight.release_z; },
+                    "height at which the mean flight path leaves the belt end"),
+      number_option("--gravity", "G", [](auto& o) -> auto& { return o.tracker.flight.gravity; },
+                    "gravitational acceleration along -z during the flight [m/s^2]"),
       number_option("--window-x-max", "M", [](auto& o) -> auto& { return o.tracker.management.window_x_max; },
                     "downstream edge of the camera window; a missed track predicted beyond it has left"),
       integer_option("--nozzles", "N", [](auto& o) -> auto& { return o.tracker.bar.nozzles; },
@@ -207,6 +220,12 @@ DaemonOptions parse_command_line(const std::vector<std::string>& arguments) {
   if (positional.size() != 2) throw UsageError("expected exactly one directory after " + positional[0]);
   options.directory = positional[1];
   if (!(options.timeout > 0.0)) throw UsageError("option --timeout: expected a positive number of seconds");
+  try {
+    options.tracker.flight.validate();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("options --bar-x, --aim-z, --jet-dir-x, --jet-dir-z, --belt-end-x, --release-z, --gravity: ") +
+                     e.what());
+  }
   return options;
 }
 

@@ -17,20 +17,14 @@ void NozzleBar::validate() const {
   if (!(y_max > y_min) || !std::isfinite(y_min) || !std::isfinite(y_max)) {
     throw std::invalid_argument("the nozzle bar needs finite y_min < y_max");
   }
-  if (!std::isfinite(x)) throw std::invalid_argument("the nozzle bar x must be finite");
 }
 
-std::optional<BarCrossing> predict_bar_crossing(const ExitState& s, const NozzleBar& bar, double min_speed) {
-  if (!(s.vx >= min_speed) || !std::isfinite(s.vx) || !std::isfinite(s.vy) || !std::isfinite(s.x) ||
-      !std::isfinite(s.y) || !std::isfinite(s.t)) {
-    return std::nullopt;
-  }
-  BarCrossing c;
-  const double flight = (bar.x - s.x) / s.vx;
-  c.t = s.t + flight;
-  c.y = s.y + s.vy * flight;
-  c.nozzle = bar.nozzle_at(c.y);
-  return c;
+std::optional<BarCrossing> predict_bar_crossing(const ExitState& s, const NozzleBar& bar, const BeltFlight& flight,
+                                                double min_speed) {
+  if (!(s.vx >= min_speed)) return std::nullopt;
+  const std::optional<FlightState> at = flight.meet_jets(s.t, s.x, s.y, s.vx, s.vy);
+  if (!at) return std::nullopt;
+  return BarCrossing{at->t, at->y, bar.nozzle_at(at->y)};
 }
 
 ValveScheduler::ValveScheduler(ValveParameters parameters, NozzleBar bar) : parameters_(parameters), bar_(bar) {

@@ -15,6 +15,7 @@ Tracker::Tracker(const TrackerParameters& parameters)
       association_(parameters.association),
       manager_(parameters.management, filter_),
       valves_(parameters.valves, parameters.bar) {
+  parameters_.flight.validate();
   if (!(parameters_.min_exit_speed > 0.0)) throw std::invalid_argument("minimum exit speed must be > 0");
 }
 
@@ -49,7 +50,7 @@ const FrameResult& Tracker::process(const exchange::Frame& frame) {
     const ExitState state{track.last_time, track.estimate.mean(0), track.estimate.mean(2), track.estimate.mean(1),
                           track.estimate.mean(3)};
     const std::optional<BarCrossing> crossing =
-        predict_bar_crossing(state, parameters_.bar, parameters_.min_exit_speed);
+        predict_bar_crossing(state, parameters_.bar, parameters_.flight, parameters_.min_exit_speed);
     if (!crossing) {
       ++result_.unpredictable_exits;
       continue;

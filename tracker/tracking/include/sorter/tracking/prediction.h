@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Prediction to the nozzle bar (DESIGN §4, tracking model) and valve scheduling.
+// Prediction to the jets (the tracking model, docs/separation.md) and valve scheduling.
 #pragma once
 
 #include <optional>
 #include <vector>
 
 #include "sorter/exchange/nozzle_file.h"
+#include "sorter/tracking/flight.h"
 
 namespace sorter::tracking {
 
+/// The valves across the belt; where along the flight they blow is the BeltFlight's jets.
 struct NozzleBar {
-  double x = 0.075;     ///< nozzle-bar plane [m]
   double y_min = -0.09; ///< first valve's left border [m]
   double y_max = 0.09;  ///< last valve's right border [m]
   int nozzles = 16;
@@ -27,15 +28,17 @@ struct ExitState {
 };
 
 struct BarCrossing {
-  double t = 0.0;  ///< predicted time at the bar [s]
-  double y = 0.0;  ///< predicted y at the bar [m]
+  double t = 0.0;  ///< predicted time at the jets' plane [s]
+  double y = 0.0;  ///< predicted y there [m]
   int nozzle = 0;
 };
 
-/// t = t_k + (bar_x - x_k) / vx, y = y_k + vy (t - t_k). Nothing when vx is below
-/// `min_speed` (the particle would never arrive, or the division would blow up) or the
-/// state is not finite.
-std::optional<BarCrossing> predict_bar_crossing(const ExitState& state, const NozzleBar& bar, double min_speed);
+/// The crossing of the jets' plane by `flight` (BeltFlight::meet_jets) from the filtered state;
+/// for vertical jets t = t_k + (bar_x - x_k) / vx, y = y_k + vy (t - t_k) (DESIGN §4). Nothing
+/// when vx is below `min_speed` (the particle would never arrive, or the division would blow up)
+/// or the state is not finite.
+std::optional<BarCrossing> predict_bar_crossing(const ExitState& state, const NozzleBar& bar, const BeltFlight& flight,
+                                                double min_speed);
 
 struct ValveParameters {
   double duration = 0.005;  ///< activation duration d [s]: open t - d/2 to t + d/2

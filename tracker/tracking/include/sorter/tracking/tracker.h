@@ -21,6 +21,7 @@ struct TrackerParameters {
   AssociationParameters association;
   TrackManagementParameters management;
   NozzleBar bar;
+  BeltFlight flight;
   ValveParameters valves;
   double min_exit_speed = 0.05;  ///< slower exiting tracks get no prediction [m/s]
 };
