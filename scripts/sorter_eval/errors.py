@@ -9,15 +9,13 @@ prediction. The flight path is the ballistic one from the belt end: where the bo
 met the jet had the jet not touched it."""
 import math
 import os
-import re
 from dataclasses import dataclass
 
 import numpy as np
 
+from .flight import GRAVITY, JetAxis, jet_axis_from_geometry, read_geometry  # noqa: F401 (the errors' API)
 from .scoring import first_crossings, ideal_cv_predictions
 from .tables import InputError, read_table
-
-GRAVITY = 9.81
 
 # Classes: the key errors.csv writes, and the line errors.md writes.
 OWN_OPEN = "own_open"
@@ -43,68 +41,6 @@ class NozzleBar:
 
     def valve(self, y):
         return min(self.valves - 1, max(0, math.floor((y - self.y_min) / self.pitch)))
-
-
-@dataclass(frozen=True)
-class JetAxis:
-    """The jets' axis in the x-z plane: from the outlets along the unit direction (dx, dz)."""
-    outlet_x: float
-    outlet_z: float
-    dir_x: float
-    dir_z: float
-
-    def z_at(self, x):
-        return self.outlet_z + (x - self.outlet_x) * self.dir_z / self.dir_x
-
-    def ballistic_crossing(self, x0, z0, vx, vz):
-        """Time after (x0, z0) at which the ballistic path x0 + vx t, z0 + vz t - g t^2 / 2
-        first meets the axis line, or None. Solves
-        (x - ox) dz - (z - oz) dx = 0, a quadratic in t."""
-        a = 0.5 * GRAVITY * self.dir_x
-        b = vx * self.dir_z - vz * self.dir_x
-        c = (x0 - self.outlet_x) * self.dir_z - (z0 - self.outlet_z) * self.dir_x
-        if abs(a) < 1e-15:
-            roots = [-c / b] if b != 0.0 else []
-        else:
-            disc = b * b - 4.0 * a * c
-            if disc < 0.0:
-                return None
-            q = -0.5 * (b + math.copysign(math.sqrt(disc), b))  # no cancellation
-            roots = [q / a] + ([c / q] if q != 0.0 else [])
-        ahead = [t for t in roots if t >= 0.0]
-        return min(ahead) if ahead else None
-
-
-GEOMETRY_VARIABLE = re.compile(r"^variable\s+(geo_\w+)\s+equal\s+(\S+)\s*$")
-
-
-def read_geometry(path):
-    """geo_* variables of a geometry.liggghts that scripts/make-geometry wrote."""
-    values = {}
-    try:
-        handle = open(path)
-    except OSError as e:
-        raise InputError(f"{path}: cannot open: {e.strerror}") from None
-    with handle:
-        for number, line in enumerate(handle, start=1):
-            match = GEOMETRY_VARIABLE.match(line)
-            if not match:
-                continue
-            try:
-                values[match.group(1)] = float(match.group(2))
-            except ValueError:
-                raise InputError(f"{path}:{number}: expected a number for {match.group(1)}, "
-                                 f"found '{match.group(2)}'") from None
-    return values
-
-
-def jet_axis_from_geometry(path):
-    geo = read_geometry(path)
-    names = ("geo_outlet_x", "geo_outlet_z", "geo_jet_dir_x", "geo_jet_dir_z")
-    missing = [n for n in names if n not in geo]
-    if missing:
-        raise InputError(f"{path}: expected the jet's variables {', '.join(missing)} (a geometry with a nozzle bar)")
-    return JetAxis(*(geo[n] for n in names))
 
 
 def valve_openings(path):

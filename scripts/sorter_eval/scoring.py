@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Deviations of the three prediction models at the nozzle bar and the sorting quality
-(DESIGN §4 and §7). Deviation = actual - predicted: time in ms, y in mm."""
+"""Deviations of the three prediction models at the jets and the sorting quality (DESIGN §4 and
+§7; the jets' plane: docs/separation.md). Deviation = actual - predicted: time in ms, y in mm."""
 from dataclasses import dataclass
 
 import numpy as np
 
+from .flight import BeltFlight, vertical_plane
 from .tables import InputError, read_table
 
 CROSSING_COLUMNS = ("id", "color", "dim", "plane", "direction", "t", "y", "z", "vx", "vy", "vz")
@@ -23,11 +24,12 @@ class Crossing:
     vz: float
 
 
-def first_crossings(path, plane_x, tolerance=1e-9):
-    """id -> the first forward (+x) crossing of the plane x = plane_x in a sorter/crossings CSV."""
+def first_crossings(path, plane_x, tolerance=1e-9, dim="x"):
+    """id -> the first forward crossing of the plane x = plane_x in a sorter/crossings CSV, or with
+    dim="jets" of the jets' plane recorded at bar x = plane_x."""
     found = {}
     for row in read_table(path, CROSSING_COLUMNS, numeric=("plane", "direction", "t", "y", "z", "vx", "vy", "vz")):
-        if row["dim"] != "x" or abs(row["plane"] - plane_x) > tolerance or row["direction"] <= 0:
+        if row["dim"] != dim or abs(row["plane"] - plane_x) > tolerance or row["direction"] <= 0:
             continue
         body = int(row["id"])
         if body not in found or row["t"] < found[body].t:
@@ -42,19 +44,28 @@ def mean_belt_end_speed(belt_end):
     return float(np.mean([c.vx for c in belt_end.values()]))
 
 
-def line_scan_predictions(belt_end, v_pr, bar_x, belt_end_x=0.0):
-    """DESIGN §4: t = t0 + (bar - belt end) / v_pr, y = y0."""
-    return {body: (c.t + (bar_x - belt_end_x) / v_pr, c.y) for body, c in belt_end.items()}
+def line_scan_predictions(belt_end, v_pr, bar_x, belt_end_x=0.0, flight=None):
+    """Every body on the mean flight path at v_pr from the release height to the jets' plane
+    (`flight`, a BeltFlight; default the vertical plane x = bar_x: DESIGN §4's
+    t = t0 + (bar - belt end) / v_pr), y = y0."""
+    flight = flight or BeltFlight(vertical_plane(bar_x))
+    s = flight.from_belt_end(belt_end_x, flight.release_z, v_pr, 0.0)
+    if s is None:
+        raise InputError(f"the mean flight path at v_pr = {v_pr} m/s never meets the jets' plane")
+    return {body: (c.t + s, c.y) for body, c in belt_end.items()}
 
 
-def ideal_cv_predictions(belt_end, bar_x, belt_end_x=0.0):
-    """DESIGN §4: each particle's own velocity at the belt end, straight on."""
+def ideal_cv_predictions(belt_end, bar_x, belt_end_x=0.0, flight=None):
+    """Each particle's own centre and velocity at the belt end, in free fall to the jets' plane
+    (default the vertical plane x = bar_x: DESIGN §4's t = t0 + (bar - belt end) / vx)."""
+    flight = flight or BeltFlight(vertical_plane(bar_x))
     out = {}
     for body, c in belt_end.items():
         if c.vx <= 0.0:
-            continue  # a body that crossed backwards never reaches the bar on a straight line
-        flight = (bar_x - belt_end_x) / c.vx
-        out[body] = (c.t + flight, c.y + c.vy * flight)
+            continue  # a body that crossed backwards never reaches the jets
+        s = flight.from_belt_end(belt_end_x, c.z, c.vx, c.vz)
+        if s is not None:
+            out[body] = (c.t + s, c.y + c.vy * s)
     return out
 
 

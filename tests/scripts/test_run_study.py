@@ -25,8 +25,11 @@ class RunStudy(unittest.TestCase):
         self.assertEqual(len(lines), 2 * 2 * 5)  # cases x seeds x (truth, replay, accuracy, 2 models)
         first = lines[:5]
         self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
-        self.assertIn("replay /r/base/1/frames --predictions /r/base/1/tracker-replay.csv", first[1])
-        self.assertIn("accuracy --crossings /r/base/1/crossings.csv", first[2])
+        # The tracker and the scoring fly to the jets of the ground truth's own geometry.
+        self.assertIn("replay /r/base/1/frames @/r/base/1/geometry/tracker.args --predictions /r/base/1/tracker-replay.csv",
+                      first[1])
+        self.assertIn("accuracy --crossings /r/base/1/crossings.csv --geometry /r/base/1/geometry/geometry.liggghts",
+                      first[2])
         self.assertTrue(first[3].endswith("--model tracking") and first[4].endswith("--model linescan"))
         self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --fork --model none"))
         self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --fork --model none"))
@@ -62,9 +65,9 @@ class RunStudy(unittest.TestCase):
         self.assertTrue(mine[0].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking"))
         self.assertIn("crop-frames /r/base/1/frames /r/base/1/truth.csv /r/rate-100/1 --x-min -0.1 --rate 100 "
                       "--replace", mine[1])
-        self.assertIn("replay /r/rate-100/1/frames", mine[2])
-        self.assertIn("accuracy --crossings /r/base/1/crossings.csv --tracking /r/rate-100/1/tracker-replay.csv "
-                      "--truth /r/rate-100/1/truth.csv", mine[3])
+        self.assertIn("replay /r/rate-100/1/frames @/r/base/1/geometry/tracker.args", mine[2])
+        self.assertIn("accuracy --crossings /r/base/1/crossings.csv --geometry /r/base/1/geometry/geometry.liggghts "
+                      "--tracking /r/rate-100/1/tracker-replay.csv --truth /r/rate-100/1/truth.csv", mine[3])
         self.assertLess(lines.index(mine[1]), len(lines))
         self.assertNotIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
         # Alone, or without forks against a longer window, a case records what it needs.

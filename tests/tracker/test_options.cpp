@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The command line: defaults as in DESIGN §2/§4/§6, every option parsed, errors named.
+#include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,26 @@ TEST_CASE("the jets' plane and the flight to it", "[options]") {
   CHECK(o.tracker.flight.gravity == 9.8);
   CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--jet-dir-z", "-1"}), Catch::Contains("--jet-dir-z"));
   CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--gravity", "-9.81"}), Catch::Contains("--gravity"));
+}
+
+TEST_CASE("@FILE stands for the options written in it", "[options]") {
+  const std::string path = "test_options_flight.args";
+  {
+    std::ofstream out(path);
+    out << "# a scene's flight\n--aim-z -0.02   --jet-dir-x 0.5 # tilted\n\n--jet-dir-z 0.866\n";
+  }
+  const DaemonOptions o = parse_command_line({"replay", "d", "@" + path, "--jet-dir-x", "0.4"});
+  CHECK(o.tracker.flight.jets.z == -0.02);
+  CHECK(o.tracker.flight.jets.dir_x == 0.4);  // a later option wins
+  CHECK(o.tracker.flight.jets.dir_z == 0.866);
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "@no-such-file.args"}),
+                    Catch::Contains("no-such-file.args") && Catch::Contains("cannot open"));
+  {
+    std::ofstream out(path);
+    out << "--aim-z -0.02\n@other.args\n";
+  }
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "@" + path}), Catch::Contains(path + ":2:"));
+  std::remove(path.c_str());
 }
 
 TEST_CASE("bad command lines are refused with the offending argument", "[options]") {

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -149,6 +150,31 @@ const OptionSpec* find_option(const std::string& name) {
   return nullptr;
 }
 
+// The arguments with every @FILE replaced by the words of FILE: whitespace-separated, '#' to
+// the end of a line a comment (scripts/make-geometry writes the scene's flight this way).
+std::vector<std::string> expand_argument_files(const std::vector<std::string>& arguments) {
+  std::vector<std::string> expanded;
+  for (const std::string& argument : arguments) {
+    if (argument.size() < 2 || argument[0] != '@') {
+      expanded.push_back(argument);
+      continue;
+    }
+    const std::string path = argument.substr(1);
+    std::ifstream in(path);
+    if (!in) throw UsageError("argument file " + path + ": cannot open it");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      std::istringstream words(line.substr(0, line.find('#')));
+      for (std::string word; words >> word;) {
+        if (word[0] == '@') throw UsageError(path + ":" + std::to_string(number) + ": an argument file cannot name another ('" + word + "')");
+        expanded.push_back(word);
+      }
+    }
+    if (in.bad()) throw UsageError("argument file " + path + ": read error");
+  }
+  return expanded;
+}
+
 }  // namespace
 
 std::string usage_text() {
@@ -168,11 +194,16 @@ std::string usage_text() {
     out << left << spec.help << " [" << spec.default_text(defaults) << "]\n";
   }
   out << "\n--miss-cost and --birth-cost default to half the gate, so any gated pair is preferred\n"
-         "to a miss plus a birth.\n";
+         "to a miss plus a birth. @FILE stands for the options written in FILE (whitespace-separated,\n"
+         "# starts a comment), e.g. the tracker.args that scripts/make-geometry writes for a scene.\n"
+         "The valves are timed for each body's crossing of the plane that holds the jets' axes: it\n"
+         "rides the belt at its filtered velocity to --belt-end-x, then falls freely from --release-z\n"
+         "(docs/separation.md); with vertical jets (the default) that is the plane x = --bar-x.\n";
   return out.str();
 }
 
-DaemonOptions parse_command_line(const std::vector<std::string>& arguments) {
+DaemonOptions parse_command_line(const std::vector<std::string>& given) {
+  const std::vector<std::string> arguments = expand_argument_files(given);
   DaemonOptions options;
   bool miss_given = false, birth_given = false;
   std::vector<std::string> positional;
