@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "departure_record.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace LAMMPS_NS {
+
+const char *const kDepartureHeader =
+    "id,step,t,clump_type,type,color,mass,x,y,z,vx,vy,vz,omegax,omegay,omegaz,angmomx,angmomy,angmomz,"
+    "quatw,quati,quatj,quatk";
+
+namespace {
+
+constexpr int kColumns = 23;
+
+void put(FILE *out, double value) { std::fprintf(out, ",%.17g", value); }
+
+}  // namespace
+
+void write_departure(FILE *out, const Departure &d) {
+  std::fprintf(out, "%ld,%ld,%.17g,%d,%d,%d", d.id, d.step, d.t, d.clump_type, d.type, d.color);
+  put(out, d.mass);
+  for (const double *vector : {d.x, d.v, d.omega, d.angmom})
+    for (int k = 0; k < 3; ++k) put(out, vector[k]);
+  for (int k = 0; k < 4; ++k) put(out, d.quat[k]);
+  std::fputc('\n', out);
+}
+
+std::vector<Departure> read_departures(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw DepartureRecordError(path + ": cannot read (" + std::strerror(errno) + ")");
+  std::string line;
+  if (!std::getline(in, line) || line != kDepartureHeader)
+    throw DepartureRecordError(path + ":1: expected the header of fix sorter/departures: " + kDepartureHeader);
+  std::vector<Departure> rows;
+  for (long number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    std::vector<std::string> fields;
+    std::stringstream split(line);
+    for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
+    if (fields.size() != kColumns)
+      throw DepartureRecordError(where + std::to_string(fields.size()) + " fields, expected " +
+                                 std::to_string(kColumns));
+    int column = 0;
+    const auto number_at = [&](bool whole) {
+      const std::string &text = fields[column++];
+      char *end = nullptr;
+      errno = 0;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) ||
+          (whole && value != std::floor(value)))
+        throw DepartureRecordError(where + "column " + std::to_string(column) + ": expected " +
+                                   (whole ? "a whole number" : "a finite number") + ", got '" + text + "'");
+      return value;
+    };
+    Departure d{};
+    d.id = static_cast<long>(number_at(true));
+    d.step = static_cast<long>(number_at(true));
+    d.t = number_at(false);
+    d.clump_type = static_cast<int>(number_at(true));
+    d.type = static_cast<int>(number_at(true));
+    d.color = static_cast<int>(number_at(true));
+    d.mass = number_at(false);
+    for (double *vector : {d.x, d.v, d.omega, d.angmom})
+      for (int k = 0; k < 3; ++k) vector[k] = number_at(false);
+    for (int k = 0; k < 4; ++k) d.quat[k] = number_at(false);
+    if (!(d.mass > 0.0)) throw DepartureRecordError(where + "expected a mass > 0");
+    if (!rows.empty() && d.step < rows.back().step)
+      throw DepartureRecordError(where + "step " + std::to_string(d.step) + " comes after step " +
+                                 std::to_string(rows.back().step) + ": expected rows in step order");
+    rows.push_back(d);
+  }
+  return rows;
+}
+
+}  // namespace LAMMPS_NS
