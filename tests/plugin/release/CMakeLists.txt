@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+sorter_scene_pair(plugin.release.stages ${CMAKE_CURRENT_SOURCE_DIR}/check_release.py --scene stages)
+sorter_scene_test(plugin.release.bad_input ${CMAKE_CURRENT_SOURCE_DIR}/check_release.py --scene bad_input)
