@@ -74,9 +74,11 @@ def hook_variables(model, separation, plugin):
 
     A sorting model needs the records, the nozzle bar and its predictor or the tracker's camera.
     The ground truth, with the project's launcher (plugin), records crossings and camera frames
-    for an offline replay of the tracker, with the placed nozzle bar and every valve closed:
-    its still-air drag slows the particles after the belt as in the sorting runs. A scene
-    without separation stage (mass-flow, preliminary runs) has nothing to score: no hook.
+    for an offline replay of the tracker, the line-scan and ideal-CV openings, and each body's
+    departure from the belt for flight stages (cases/sorter/in.flight), with the placed nozzle bar
+    and every valve closed: its still-air drag slows the particles after the belt as in the
+    sorting runs. A scene without separation stage (mass-flow, preliminary runs) has nothing to
+    score: no hook.
     """
     if model != "none":
         hooks = dict(hook_crossings="on", hook_separation="on", hook_nozzlebar="on")
@@ -86,7 +88,8 @@ def hook_variables(model, separation, plugin):
             hooks["hook_predict"] = model
         return hooks
     if separation and plugin:
-        return dict(hook_crossings="on", hook_camera="record", hook_separation="on", hook_nozzlebar="on")
+        return dict(hook_crossings="on", hook_camera="record", hook_separation="on", hook_nozzlebar="on",
+                    hook_predict="record", hook_departures="on")
     return {}
 
 

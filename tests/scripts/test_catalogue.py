@@ -97,8 +97,10 @@ class Hooks(unittest.TestCase):
         return hook_variables(model, case_settings(case)[2], plugin)
 
     def test_ground_truth_records_what_the_replay_and_scoring_read(self):
+        # ... and what flight stages release and open: departures, line-scan and ideal-CV openings.
         self.assertEqual(self.hooks("base", "none"), dict(hook_crossings="on", hook_camera="record",
-                                                          hook_separation="on", hook_nozzlebar="on"))
+                                                          hook_separation="on", hook_nozzlebar="on",
+                                                          hook_predict="record", hook_departures="on"))
         # Debian's liggghts knows none of the fix styles: a bare DEM run.
         self.assertEqual(self.hooks("base", "none", plugin=False), {})
 
