@@ -30,7 +30,8 @@ class RunStudy(unittest.TestCase):
                       first[1])
         self.assertIn("accuracy --crossings /r/base/1/crossings.csv --geometry /r/base/1/geometry/geometry.liggghts",
                       first[2])
-        self.assertTrue(first[3].endswith("--model tracking") and first[4].endswith("--model linescan"))
+        # Sorting runs are flight stages of the ground truth's bodies, after it.
+        self.assertTrue(first[3].endswith("--model tracking --staged") and first[4].endswith("--model linescan --staged"))
         self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --fork --model none"))
         self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --fork --model none"))
 
@@ -54,21 +55,26 @@ class RunStudy(unittest.TestCase):
         self.assertEqual(sum("crop-frames" in line for line in lines), 4 * 3)
         self.assertEqual(sum("--model tracking" in line for line in lines), 11 * 3)
 
-    def test_a_crop_follows_its_sorting_runs_and_scores_on_the_source_crossings(self):
+    def test_a_crop_is_scored_on_the_source_crossings_and_sorts_after_it(self):
         # Named before its source: the source's chains still come first.
         r = run("rate-100", "base", "--seeds", "2", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
         self.assertTrue(lines[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
         mine = [line for line in lines if "rate-100" in line]
-        self.assertEqual(len(mine), 2 * 4)  # sorting run, crop, replay, accuracy per seed
-        self.assertTrue(mine[0].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking"))
+        self.assertEqual(len(mine), 2 * 4)  # crop, replay, accuracy, sorting run per seed
         self.assertIn("crop-frames /r/base/1/frames /r/base/1/truth.csv /r/rate-100/1 --x-min -0.1 --rate 100 "
-                      "--replace", mine[1])
-        self.assertIn("replay /r/rate-100/1/frames @/r/base/1/geometry/tracker.args", mine[2])
+                      "--replace", mine[0])
+        self.assertIn("replay /r/rate-100/1/frames @/r/base/1/geometry/tracker.args", mine[1])
         self.assertIn("accuracy --crossings /r/base/1/crossings.csv --geometry /r/base/1/geometry/geometry.liggghts "
-                      "--tracking /r/rate-100/1/tracker-replay.csv --truth /r/rate-100/1/truth.csv", mine[3])
-        self.assertLess(lines.index(mine[1]), len(lines))
+                      "--tracking /r/rate-100/1/tracker-replay.csv --truth /r/rate-100/1/truth.csv", mine[2])
+        # The flight stage replays the crop's frames: it follows the crop.
+        self.assertTrue(mine[3].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking --staged"))
+        # Whole sorting runs (--live) need no ground truth: they run first, the crop after them.
+        r = run("rate-100", "base", "--seeds", "1", "--models", "tracking", "--live", "--dry-run", "--results", "/r")
+        mine = [line for line in r.stdout.splitlines() if "rate-100" in line]
+        self.assertTrue(mine[0].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking"))
+        self.assertIn("crop-frames /r/base/1/frames", mine[1])
         self.assertNotIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
         # Alone, or without forks against a longer window, a case records what it needs.
         r = run("rate-100", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
@@ -91,7 +97,8 @@ class RunStudy(unittest.TestCase):
         r = run("--reduced", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertEqual(r.returncode, 0, r.stderr)
         truth = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines() if line.endswith("--model none")]
-        sorting = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines() if line.endswith("tracking")]
+        sorting = [line.split("run-case ")[1].split()[0] for line in r.stdout.splitlines()
+                   if line.endswith("tracking --staged")]
         self.assertEqual(truth[0], "demo")
         self.assertEqual(len(sorting), 11)  # the demo (reduced base case) and the ten variations
         self.assertIn("demo-belt-0.60", truth)
@@ -115,7 +122,7 @@ class RunStudy(unittest.TestCase):
             os.chmod(launcher, 0o755)
             results = os.path.join(tmp, "results")
             r = subprocess.run(["/usr/bin/python3", STUDY, "valve-10ms", "base", "--seeds", "1", "--models", "tracking",
-                                "--no-fork", "--jobs", "2", "--results", results, "--tracker", "/bin/true"],
+                                "--no-fork", "--live", "--jobs", "2", "--results", results, "--tracker", "/bin/true"],
                                capture_output=True, text=True, env=dict(os.environ, SORTER_LIGGGHTS=launcher))
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("| base | 1 | failed: ", r.stdout)
@@ -125,6 +132,14 @@ class RunStudy(unittest.TestCase):
                 log = f.read()
             self.assertIn("--model tracking", log)     # its sorting run ran
             self.assertNotIn("crop-frames", log)       # and nothing was cropped
+            # Staged, its flight stage needs the ground truth's bodies: nothing of it runs.
+            r = subprocess.run(["/usr/bin/python3", STUDY, "valve-10ms", "base", "--seeds", "1", "--models", "tracking",
+                                "--no-fork", "--jobs", "2", "--results", os.path.join(tmp, "staged"),
+                                "--tracker", "/bin/true"],
+                               capture_output=True, text=True, env=dict(os.environ, SORTER_LIGGGHTS=launcher))
+            self.assertNotEqual(r.returncode, 0)
+            with open(os.path.join(tmp, "staged", "valve-10ms-seed1.log")) as f:
+                self.assertEqual(f.read(), "")
 
     def test_summary_overview_is_computed_from_the_result_files(self):
         with tempfile.TemporaryDirectory() as results:
