@@ -185,14 +185,53 @@ def sorting_quality(separation_path, reject_color=1):
                           in_machine=n("red", "machine") + n("blue", "machine"))
 
 
+def wilson_interval(successes, n, z=1.959964):
+    """The 95 % (z = 1.96) Wilson score interval of a binomial share successes / n, in %: it
+    stays inside 0 .. 100 and holds its level for the demo's few bodies, where the normal
+    approximation does not. (nan, nan) for n = 0."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return 100.0 * max(0.0, centre - half), 100.0 * min(1.0, centre + half)
+
+
+def separation_verdicts(pooled):
+    """pooled: {model: (red ejected, red, blue ejected, blue)} over the runs of one case.
+    Returns markdown: each model's shares with their 95 % Wilson intervals, and for each pair of
+    models whether their correctly ejected shares are told apart (intervals that do not overlap)."""
+    lines = ["| model | correctly ejected [%] | 95 % interval | falsely ejected [%] | 95 % interval |",
+             "| --- | --- | --- | --- | --- |"]
+    interval = {}
+    for model, (red_rejected, red, blue_rejected, blue) in pooled.items():
+        interval[model] = wilson_interval(red_rejected, red)
+        blue_interval = wilson_interval(blue_rejected, blue)
+        lines.append(f"| {model} | {100.0 * red_rejected / red:.1f} ({red_rejected} of {red}) | "
+                     f"{interval[model][0]:.1f} .. {interval[model][1]:.1f} | "
+                     f"{100.0 * blue_rejected / blue:.1f} ({blue_rejected} of {blue}) | "
+                     f"{blue_interval[0]:.1f} .. {blue_interval[1]:.1f} |" if red and blue else f"| {model} | - | - | - | - |")
+    models = [m for m in pooled if pooled[m][1]]
+    verdicts = []
+    for i, a in enumerate(models):
+        for b in models[i + 1:]:
+            (a_lo, a_hi), (b_lo, b_hi) = interval[a], interval[b]
+            apart = a_hi < b_lo or b_hi < a_lo
+            verdicts.append(f"- {a} and {b}: " + ("told apart (the intervals do not overlap)" if apart else
+                                                  "not told apart: the intervals overlap, these bodies are too few "
+                                                  "to separate the two models"))
+    return "\n".join(lines + [""] + verdicts) + "\n"
+
+
 def sorting_report(paths, qualities):
     """The markdown table of `evaluate sorting`: one row per run (seed), then the mean and
     the standard deviation over the runs."""
-    lines = ["| run | red caught | blue caught | correctly ejected [%] | falsely ejected [%] | red / blue lost | still on machine |",
+    lines = ["| run | red caught | blue caught | correctly ejected [%] (95 % interval) | falsely ejected [%] (95 % interval) | red / blue lost | still on machine |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for path, q in zip(paths, qualities):
-        lines.append(f"| {path} | {q.red} | {q.blue} | {q.correctly_ejected:.1f} | {q.falsely_ejected:.1f} | "
-                     f"{q.red_lost} / {q.blue_lost} | {q.in_machine} |")
+        red, blue = wilson_interval(q.red_rejected, q.red), wilson_interval(q.blue_rejected, q.blue)
+        lines.append(f"| {path} | {q.red} | {q.blue} | {q.correctly_ejected:.1f} ({red[0]:.0f} .. {red[1]:.0f}) | "
+                     f"{q.falsely_ejected:.1f} ({blue[0]:.0f} .. {blue[1]:.0f}) | {q.red_lost} / {q.blue_lost} | {q.in_machine} |")
     correct = np.array([q.correctly_ejected for q in qualities])
     false = np.array([q.falsely_ejected for q in qualities])
     spread = (lambda a: f"{a.mean():.1f} ± {a.std(ddof=1):.1f}") if len(qualities) > 1 else (lambda a: f"{a.mean():.1f}")

@@ -100,6 +100,24 @@ class Scoring(unittest.TestCase):
         self.assertAlmostEqual(q.correctly_ejected, 50.0)
         self.assertAlmostEqual(q.falsely_ejected, 100.0 / 3)
 
+    def test_binomial_intervals(self):
+        # Wilson score intervals worked out by hand: 0 of n reaches up to z^2 / (n + z^2), 5 of 10
+        # spans 0.2366 .. 0.7634 (the textbook value), n of n reaches down to n / (n + z^2).
+        z2 = 1.959964 ** 2
+        low, high = scoring.wilson_interval(0, 10)
+        self.assertEqual(low, 0.0)
+        self.assertAlmostEqual(high, 100 * z2 / (10 + z2), places=6)
+        low, high = scoring.wilson_interval(5, 10)
+        self.assertAlmostEqual(low, 23.66, places=2)
+        self.assertAlmostEqual(high, 76.34, places=2)
+        low, high = scoring.wilson_interval(13, 13)
+        self.assertAlmostEqual(low, 100 * 13 / (13 + z2), places=6)
+        self.assertEqual(high, 100.0)
+        text = scoring.separation_verdicts({"a": (12, 13, 0, 40), "b": (1, 13, 0, 40), "c": (9, 13, 2, 40)})
+        self.assertIn("| a | 92.3 (12 of 13) |", text)
+        self.assertIn("- a and b: told apart", text)
+        self.assertIn("- a and c: not told apart", text)
+
     def test_unknown_compartment_is_an_error(self):
         bad = write(self.tmp.name, "s.csv", SEPARATION.replace("5,0,2.7e-5,accept,0", "5,0,2.7e-5,bin,0"))
         with self.assertRaisesRegex(InputError, r"s\.csv:6: expected compartment accept, reject, lost or machine, found 'bin'"):
