@@ -223,7 +223,7 @@ class RunStudy(unittest.TestCase):
             r = run("demo", "--seeds", "1", "--models", "tracking", "linescan", "--results", results, "--summary")
             self.assertEqual(r.returncode, 0, r.stderr)
             tracking = r.stdout.split("## demo, tracking", 1)[1].split("## ", 1)[0]
-            self.assertIn("| 2 | 0 | 100.0 |", tracking)  # both red caught, both ejected
+            self.assertIn("| 2 | 0 | 100.0 (34 .. 100) |", tracking)  # both red caught, both ejected
             self.assertTrue(os.path.exists(os.path.join(results, "demo-tracking", "sorting.md")))
             linescan = r.stdout.split("## demo, linescan", 1)[1]
             self.assertIn("evaluation failed", linescan)
