@@ -45,6 +45,11 @@ if(cases_launcher AND cases_python3)
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-fork-test ${CMAKE_CURRENT_BINARY_DIR}/fork-np2 --np 2)
     set_tests_properties(cases_fork cases_fork_np2 PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 420)
     set_tests_properties(cases_fork_np2 PROPERTIES PROCESSORS 2)
+    # A flight stage continues its ground truth exactly with every valve closed, and sorts with
+    # the openings each model decided from it (run-case --staged).
+    add_test(NAME cases_staged COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-staged-test ${CMAKE_CURRENT_BINARY_DIR}/staged)
+    set_tests_properties(cases_staged PROPERTIES LABELS "cases;scene" TIMEOUT 600
+                         ENVIRONMENT "${cases_env};SORTER_TRACKER=$<TARGET_FILE:sorter-tracker>")
     # A run killed outright continues from its checkpoint (run-case --resume), on 1 and 2 ranks.
     add_test(NAME cases_checkpoint
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-checkpoint-test ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
