@@ -1,19 +1,24 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Why bodies were sorted wrongly: the valve openings around each body's flight through the
-nozzle bar, and where its undisturbed flight path met the jet.
+"""Why bodies were sorted wrongly: the valve openings around each body's crossing of the jets'
+plane (the plane that holds the jets' axes, which every predictor times the openings for:
+docs/separation.md), and where its undisturbed flight path met the jets.
 
-A valve that was open while a body crossed the bar plane and still did not eject it points at
-the jet (the body met it away from its aim point, or too briefly); a valve that opened for
-another body points at a shared jet (by-catch); no valve near a red body points at the
-prediction. The flight path is the ballistic one from the belt end: where the body would have
-met the jet had the jet not touched it."""
+A valve that was open while a body crossed the jets' plane and still did not eject it points at
+the jet: the body passed below the outlets, beside its valve's band (straddling the closed
+neighbour's), or through the jet, which was too weak for it (or another body knocked it back:
+the records cannot tell these two apart). A valve that opened for another body points at a
+shared jet (by-catch); no valve near a red body points at the prediction. The flight path is
+the ballistic one from the belt end: where the body would have met the jets had they not
+touched it. For a flight stage (run-case --staged) the belt-end crossings are its ground
+truth's, its bodies mapped to theirs by its release.csv."""
 import math
 import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from .flight import GRAVITY, JetAxis, jet_axis_from_geometry, read_geometry  # noqa: F401 (the errors' API)
+from sorter_cases.records import RunRecordError, read_run_record
+from .flight import GRAVITY, BeltFlight, JetAxis, jet_axis_from_geometry, read_geometry  # noqa: F401 (the errors' API)
 from .scoring import first_crossings, ideal_cv_predictions
 from .tables import InputError, read_table
 
@@ -24,11 +29,20 @@ OWN_NEAR = "own_near"
 NONE_NEAR = "none_near"
 NO_CROSSING = "no_crossing"
 CLASSES = {
-    OWN_OPEN: "own valve open at the bar",
-    NEIGHBOUR_OPEN: "only a neighbouring valve open at the bar",
-    OWN_NEAR: "own valve open within the margin, not at the bar",
+    OWN_OPEN: "own valve open at the jets",
+    NEIGHBOUR_OPEN: "only a neighbouring valve open at the jets",
+    OWN_NEAR: "own valve open within the margin, not at the jets",
     NONE_NEAR: "no valve open near it",
     NO_CROSSING: "no forward belt-end crossing recorded",
+}
+# Where a body with its own valve open met the jets (the `met` column).
+BELOW_OUTLETS = "below_outlets"
+BESIDE_BAND = "beside_band"
+IN_JET = "in_jet"
+MEETINGS = {
+    BELOW_OUTLETS: "below the outlets (behind the jets' start)",
+    BESIDE_BAND: "beside its valve's band (within the border margin of the neighbour's)",
+    IN_JET: "in its valve's jet",
 }
 
 
@@ -85,11 +99,13 @@ class BodyDiagnosis:
     id: int
     red: bool
     rejected: bool
-    valve: int                # the valve over the body's undisturbed bar crossing (-1 without one)
+    valve: int                # the valve over the body's undisturbed crossing of the jets' plane (-1 without)
     cls: str
     offset_ms: float          # signed time to the own valve's nearest opening (nan: never opened)
     aim_offset_mm: float      # undisturbed path at the bar plane minus the jet axis there (vertical)
-    axis_in_opening: bool     # undisturbed path met the jet axis while the own valve was open
+    along_jet_mm: float       # where it meets the jets' plane, from the outlets along the jets (< 0: below)
+    border_mm: float          # from there to the nearest border of its valve's band, across the belt
+    met: str                  # for OWN_OPEN: where it met the jets (MEETINGS), else ""
 
     @property
     def wrong(self):
@@ -97,13 +113,15 @@ class BodyDiagnosis:
 
 
 def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), bar_x=0.075,
-             belt_end_x=0.0, margin=0.01, reject_color=1):
-    """One BodyDiagnosis per body caught in a compartment. The bar crossing is that of the
-    undisturbed path, straight on from the belt end (the ideal-CV model's: what a prediction
-    aims at; the recorded crossing is already bent by the jet)."""
+             belt_end_x=0.0, margin=0.01, reject_color=1, border=0.002, source_ids=None):
+    """One BodyDiagnosis per body caught in a compartment. The crossing of the jets' plane is that
+    of the undisturbed path from the belt end (the ideal-CV model's: what a prediction aims at;
+    the recorded crossing is already bent by the jet). source_ids maps a flight stage's bodies to
+    its ground truth's, whose crossings `crossings_path` then holds."""
     belt_end = first_crossings(crossings_path, belt_end_x)
-    undisturbed = ideal_cv_predictions(belt_end, bar_x, belt_end_x)
-    jet_z_at_bar = jet.z_at(bar_x)
+    undisturbed = ideal_cv_predictions(belt_end, bar_x, belt_end_x, BeltFlight(jet))
+    jet_z_at_bar = jet.z_at(bar_x) if jet.dir_x else float("nan")
+    length = math.hypot(jet.dir_x, jet.dir_z)
     out = []
     for row in read_table(separation_path, ("id", "color", "compartment")):
         if row["compartment"] not in ("accept", "reject"):
@@ -113,30 +131,42 @@ def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), ba
         except ValueError:
             raise InputError(f"{separation_path}:{row['_line']}: expected whole numbers in id and color, "
                              f"found '{row['id']}', '{row['color']}'") from None
+        if source_ids is not None:
+            if body not in source_ids:
+                raise InputError(f"{separation_path}:{row['_line']}: body {body} is not in the flight stage's "
+                                 "release map")
+            body = source_ids[body]
         red = color == reject_color
         rejected = row["compartment"] == "reject"
+        nan = float("nan")
         if body not in undisturbed:  # no forward belt-end crossing
-            out.append(BodyDiagnosis(body, red, rejected, -1, NO_CROSSING, float("nan"), float("nan"), False))
+            out.append(BodyDiagnosis(body, red, rejected, -1, NO_CROSSING, nan, nan, nan, nan, ""))
             continue
         start = belt_end[body]
-        t_bar, y_bar = undisturbed[body]
-        flight = t_bar - start.t
-        valve = bar.valve(y_bar)
+        t_jets, y_jets = undisturbed[body]
+        valve = bar.valve(y_jets)
         own = openings.get(valve, [])
-        offset = offset_to_opening(own, t_bar)
+        offset = offset_to_opening(own, t_jets)
         if offset == 0.0:
             cls = OWN_OPEN
-        elif any(is_open(openings.get(v, []), t_bar) for v in (valve - 1, valve + 1)):
+        elif any(is_open(openings.get(v, []), t_jets) for v in (valve - 1, valve + 1)):
             cls = NEIGHBOUR_OPEN
         elif offset is not None and abs(offset) <= margin:
             cls = OWN_NEAR
         else:
             cls = NONE_NEAR
-        aim = (start.z + start.vz * flight - 0.5 * GRAVITY * flight ** 2 - jet_z_at_bar) * 1e3
-        t_axis = jet.ballistic_crossing(belt_end_x, start.z, start.vx, start.vz)
-        in_opening = t_axis is not None and is_open(own, start.t + t_axis)
-        out.append(BodyDiagnosis(body, red, rejected, valve, cls,
-                                 offset * 1e3 if offset is not None else float("nan"), aim, in_opening))
+        to_bar = (bar_x - belt_end_x) / start.vx
+        aim = (start.z + start.vz * to_bar - 0.5 * GRAVITY * to_bar ** 2 - jet_z_at_bar) * 1e3
+        s = t_jets - start.t
+        x_meet, z_meet = belt_end_x + start.vx * s, start.z + start.vz * s - 0.5 * GRAVITY * s * s
+        along = ((x_meet - jet.outlet_x) * jet.dir_x + (z_meet - jet.outlet_z) * jet.dir_z) / length
+        lane = (y_jets - bar.y_min) - valve * bar.pitch
+        to_border = min(lane, bar.pitch - lane)
+        met = ""
+        if cls == OWN_OPEN:
+            met = BELOW_OUTLETS if along < 0.0 else BESIDE_BAND if to_border < border else IN_JET
+        out.append(BodyDiagnosis(body, red, rejected, valve, cls, offset * 1e3 if offset is not None else nan, aim,
+                                 along * 1e3, to_border * 1e3, met))
     return out
 
 
@@ -146,11 +176,11 @@ GROUPS = (("red, ejected", True, True), ("red, missed", True, False),
 
 def report(diagnoses, source, margin):
     """Markdown: bodies per group and class, then, for bodies whose own valve was open at the
-    bar, where their undisturbed path met the jet."""
+    jets, where their undisturbed path met them."""
     def members(red, rejected, cls=None):
         return [d for d in diagnoses if d.red == red and d.rejected == rejected and (cls is None or d.cls == cls)]
 
-    lines = [f"Valve openings around each caught body's bar crossing ({source}; margin {margin * 1e3:g} ms).", "",
+    lines = [f"Valve openings around each caught body's crossing of the jets' plane ({source}; margin {margin * 1e3:g} ms).", "",
              "| class | " + " | ".join(g[0] for g in GROUPS) + " |",
              "| --- |" + " --- |" * len(GROUPS)]
     for cls, label in CLASSES.items():
@@ -158,18 +188,19 @@ def report(diagnoses, source, margin):
         if any(counts):
             lines.append(f"| {label} | " + " | ".join(str(c) for c in counts) + " |")
     lines.append("| all | " + " | ".join(str(len(members(red, rejected))) for _, red, rejected in GROUPS) + " |")
-    lines += ["", f"Bodies with their {CLASSES[OWN_OPEN]}: the undisturbed (ballistic) path from the belt end, against the jet axis.", "",
-              "| group | n | path met the axis while the valve was open | vertical offset from the axis at the bar, median abs [mm] | p10 .. p90 [mm] |",
-              "| --- | --- | --- | --- | --- |"]
+    lines += ["", f"Bodies with their {CLASSES[OWN_OPEN]}: where the undisturbed (ballistic) path from the belt end "
+              "met the jets' plane.", "",
+              "| group | n | " + " | ".join(MEETINGS.values()) +
+              " | from the outlets along the jets, median [mm] | vertical offset from the aim point at the bar, median abs [mm] |",
+              "| --- | --- |" + " --- |" * len(MEETINGS) + " --- | --- |"]
     for label, red, rejected in GROUPS:
-        hit = [d for d in members(red, rejected, OWN_OPEN) if math.isfinite(d.aim_offset_mm)]
+        hit = [d for d in members(red, rejected, OWN_OPEN) if math.isfinite(d.along_jet_mm)]
         if not hit:
             continue
-        aim = np.array([d.aim_offset_mm for d in hit])
-        met = sum(d.axis_in_opening for d in hit)
-        p10, p90 = np.percentile(aim, [10.0, 90.0])
-        lines.append(f"| {label} | {len(hit)} | {met} ({100.0 * met / len(hit):.0f} %) | "
-                     f"{np.median(np.abs(aim)):.1f} | {p10:+.1f} .. {p90:+.1f} |")
+        counts = " | ".join(str(sum(d.met == m for d in hit)) for m in MEETINGS)
+        aim = [abs(d.aim_offset_mm) for d in hit if math.isfinite(d.aim_offset_mm)]
+        lines.append(f"| {label} | {len(hit)} | {counts} | {np.median([d.along_jet_mm for d in hit]):.1f} | "
+                     f"{np.median(aim) if aim else float('nan'):.1f} |")
     return "\n".join(lines) + "\n"
 
 
@@ -177,18 +208,29 @@ def write_csv(diagnoses, path):
     """One row per body; an empty offset means: that valve never opened / no belt-end crossing."""
     number = lambda v: f"{v:.4f}" if math.isfinite(v) else ""  # noqa: E731
     with open(path, "w") as out:
-        out.write("id,color,compartment,valve,class,offset_ms,aim_offset_mm,axis_in_opening\n")
+        out.write("id,color,compartment,valve,class,offset_ms,aim_offset_mm,along_jet_mm,border_mm,met\n")
         for d in diagnoses:
             out.write(f"{d.id},{'red' if d.red else 'blue'},{'reject' if d.rejected else 'accept'},{d.valve},"
-                      f"{d.cls},{number(d.offset_ms)},{number(d.aim_offset_mm)},{int(d.axis_in_opening)}\n")
+                      f"{d.cls},{number(d.offset_ms)},{number(d.aim_offset_mm)},{number(d.along_jet_mm)},"
+                      f"{number(d.border_mm)},{d.met}\n")
 
 
 def run_files(run_dir):
-    """The records of one scripts/run-case sorting run: separation, crossings, valve openings, geometry."""
-    valves = [os.path.join(run_dir, name) for name in ("tracker-commands.csv", "predictions.csv")]
+    """The records of one scripts/run-case sorting run: separation, crossings, valve openings,
+    geometry, and for a flight stage {its body: the ground truth's} (else None)."""
+    valves = [os.path.join(run_dir, name) for name in ("tracker-commands.csv", "valve-commands.csv", "predictions.csv")]
     found = [p for p in valves if os.path.exists(p)]
     if not found:
-        raise InputError(f"{run_dir}: expected a valve record (tracker-commands.csv or predictions.csv): "
-                         "a ground-truth run opens no valve")
-    return (os.path.join(run_dir, "separation.csv"), os.path.join(run_dir, "crossings.csv"), found[0],
-            os.path.join(run_dir, "geometry", "geometry.liggghts"))
+        raise InputError(f"{run_dir}: expected a valve record (tracker-commands.csv, valve-commands.csv or "
+                         "predictions.csv): a ground-truth run opens no valve")
+    crossings, source_ids = os.path.join(run_dir, "crossings.csv"), None
+    try:
+        record = read_run_record(run_dir)
+    except RunRecordError as e:
+        raise InputError(str(e)) from None
+    if record and record.get("belt_stage"):
+        crossings = os.path.join(record["belt_stage"], "crossings.csv")
+        release = os.path.join(run_dir, "release.csv")
+        source_ids = {int(r["id"]): int(r["source_id"]) for r in read_table(release, ("id", "source_id"))}
+    return (os.path.join(run_dir, "separation.csv"), crossings, found[0],
+            os.path.join(run_dir, "geometry", "geometry.liggghts"), source_ids)

@@ -166,7 +166,7 @@ ERROR_SEPARATION = """id,color,compartment
 """
 ERROR_COMMANDS = """frame,nozzle,t_open,t_close
 10,8,1.073,1.078
-20,7,2.049,2.052
+20,7,2.056,2.060
 30,12,3.080,3.085
 """
 ERROR_GEOMETRY = """variable geo_bar_x equal 0.075
@@ -226,33 +226,40 @@ class WronglySorted(unittest.TestCase):
         found = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"),
                                                   os.path.join(self.run, "crossings.csv"), openings, self.jet)}
         self.assertEqual(sorted(found), [1, 2, 3, 4, 5])  # 6 was lost, not caught
-        # body 1: at the bar (x = 0.075) at t = 1.075, y = 0: valve floor(0.09 / 0.01125) = 8, open 1.073 .. 1.078
+        # body 1 meets the jets' plane at t = 1 + s, s = (-b + sqrt(b^2 - 4ac)) / 2a after the belt end,
+        # a = 9.81 / 2 * 0.608063, b = 0.793889, c = -0.0628387 * 0.793889 - 0.0483407 * 0.608063:
+        # s = 0.077374 s; y = 0: valve floor(0.09 / 0.01125) = 8, open 1.073 .. 1.078
+        self.assertAlmostEqual(self.jet.ballistic_crossing(0.0, 0.006, 1.0, 0.0), 0.077374, places=5)
         self.assertEqual((found[1].valve, found[1].cls, found[1].offset_ms), (8, errors.OWN_OPEN, 0.0))
         self.assertTrue(found[1].wrong)
         # its path at the bar: z = 0.006 - 9.81 / 2 * 0.075^2 = -0.021590625; the jet axis there:
         # -0.0423407 + (0.075 - 0.0628387) * 0.793889 / 0.608063 = -0.0264629
         self.assertAlmostEqual(found[1].aim_offset_mm, (-0.021590625 + 0.0264629) * 1e3, places=3)
-        # it meets the axis at t = (-b + sqrt(b^2 - 4ac)) / 2a after the belt end, a = 9.81 / 2 * 0.608063,
-        # b = 0.793889, c = -0.0628387 * 0.793889 - 0.0483407 * 0.608063: 0.077374 s, inside the opening
-        self.assertAlmostEqual(self.jet.ballistic_crossing(0.0, 0.006, 1.0, 0.0), 0.077374, places=5)
-        self.assertTrue(found[1].axis_in_opening)
-        # body 2: t = 2.05, y = -0.02 -> valve 6 (6.22), only valve 7 open then
-        self.assertEqual((found[2].valve, found[2].cls), (6, errors.NEIGHBOUR_OPEN))
+        # where it meets the plane: x = 0.077374, z = 0.006 - 4.905 s^2 = -0.0233647, from the
+        # outlets along the jets (0.077374 - 0.0628387) 0.608063 + (-0.0233647 + 0.0423407) 0.793889
+        # = 23.90 mm; y = 0 is valve 8's border: it met the jets beside its band
+        self.assertAlmostEqual(found[1].along_jet_mm, 23.90, places=1)
+        self.assertEqual((found[1].border_mm, found[1].met), (0.0, errors.BESIDE_BAND))
+        # body 2: vx = 1.5, s = 0.058117: t = 2.058, y = -0.02 -> valve 6 (6.22), only valve 7 open
+        # then (2.056 .. 2.060; at the bar-plane time 2.05 it was not: the jets' plane decides)
+        self.assertEqual((found[2].valve, found[2].cls, found[2].met), (6, errors.NEIGHBOUR_OPEN, ""))
         self.assertFalse(found[2].wrong)
-        # body 3: t = 3.075, y = 0.05 -> valve 12 (12.44), which opens 5 ms later
+        # body 3: t = 3.077374, y = 0.05 -> valve 12 (12.44), which opens 2.627 ms later
         self.assertEqual((found[3].valve, found[3].cls), (12, errors.OWN_NEAR))
-        self.assertAlmostEqual(found[3].offset_ms, 5.0)
-        # body 4: valve 8 closed at 1.078, 2.997 s before its crossing at 4.075; body 5 has no belt-end crossing
+        self.assertAlmostEqual(found[3].offset_ms, 2.627, places=3)
+        # body 4: valve 8 closed at 1.078, 2999.374 ms before its crossing at 4.077374; body 5 has no
+        # belt-end crossing
         self.assertEqual(found[4].cls, errors.NONE_NEAR)
-        self.assertAlmostEqual(found[4].offset_ms, -2997.0)
+        self.assertAlmostEqual(found[4].offset_ms, -2999.374, places=3)
         self.assertEqual(found[5].cls, errors.NO_CROSSING)
         text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
-        self.assertIn("| own valve open at the bar | 0 | 1 | 0 | 0 |", text)
-        self.assertIn("| own valve open within the margin, not at the bar | 0 | 0 | 1 | 0 |", text)
+        self.assertIn("| own valve open at the jets | 0 | 1 | 0 | 0 |", text)
+        self.assertIn("| own valve open within the margin, not at the jets | 0 | 0 | 1 | 0 |", text)
+        self.assertIn("| red, missed | 1 | 0 | 1 | 0 | 23.9 |", text)
         self.assertIn("| all | 1 | 2 | 1 | 1 |", text)
 
     def test_bad_records(self):
-        bad = write(self.run, "tracker-commands.csv", ERROR_COMMANDS.replace("2.049,2.052", "2.052,2.049"))
+        bad = write(self.run, "tracker-commands.csv", ERROR_COMMANDS.replace("2.056,2.060", "2.060,2.056"))
         with self.assertRaisesRegex(InputError, r"tracker-commands\.csv:3: expected t_close >= t_open"):
             errors.valve_openings(bad)
         geometry = write(self.run, "g.liggghts", "variable geo_bar_x equal 0.075\n")
@@ -273,11 +280,11 @@ class WronglySorted(unittest.TestCase):
         self.assertIn("| all | 1 | 2 | 1 | 1 |", run.stdout)
         with open(os.path.join(self.run, "errors.csv")) as f:
             rows = f.read().splitlines()
-        self.assertEqual(rows[0], "id,color,compartment,valve,class,offset_ms,aim_offset_mm,axis_in_opening")
+        self.assertEqual(rows[0], "id,color,compartment,valve,class,offset_ms,aim_offset_mm,along_jet_mm,border_mm,met")
         parsed = list(csv.reader(rows))
-        self.assertTrue(all(len(row) == 8 for row in parsed), parsed)
-        self.assertEqual(parsed[3][:6], ["3", "blue", "reject", "12", "own_near", "5.0000"])
-        self.assertEqual(parsed[4][:6], ["4", "red", "reject", "8", "none_near", "-2997.0000"])
+        self.assertTrue(all(len(row) == 10 for row in parsed), parsed)
+        self.assertEqual(parsed[3][:6], ["3", "blue", "reject", "12", "own_near", "2.6268"])
+        self.assertEqual(parsed[4][:6], ["4", "red", "reject", "8", "none_near", "-2999.3732"])
         self.assertEqual(parsed[5][4:7], ["no_crossing", "", ""])
 
 
