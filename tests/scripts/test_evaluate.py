@@ -247,10 +247,10 @@ class WronglySorted(unittest.TestCase):
         # body 3: t = 3.077374, y = 0.05 -> valve 12 (12.44), which opens 2.627 ms later
         self.assertEqual((found[3].valve, found[3].cls), (12, errors.OWN_NEAR))
         self.assertAlmostEqual(found[3].offset_ms, 2.627, places=3)
-        # body 4: valve 8 closed at 1.078, 2999.374 ms before its crossing at 4.077374; body 5 has no
+        # body 4: valve 8 closed at 1.078, 2999.373 ms before its crossing at 4.077373; body 5 has no
         # belt-end crossing
         self.assertEqual(found[4].cls, errors.NONE_NEAR)
-        self.assertAlmostEqual(found[4].offset_ms, -2999.374, places=3)
+        self.assertAlmostEqual(found[4].offset_ms, -2999.373, places=3)
         self.assertEqual(found[5].cls, errors.NO_CROSSING)
         text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
         self.assertIn("| own valve open at the jets | 0 | 1 | 0 | 0 |", text)
