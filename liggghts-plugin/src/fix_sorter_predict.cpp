@@ -28,10 +28,11 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/predict";
-constexpr const char *kHeader = "model,id,clump,color,t_exit,x_exit,y_exit,vx,vy,t_bar,y_bar,nozzle,t_open,t_close,scheduled";
+constexpr const char *kHeader =
+    "model,id,clump,color,t_exit,x_exit,y_exit,vx,vy,t_bar,y_bar,nozzle,t_open,t_close,scheduled,neighbor";
 
 enum Column { kModel, kId, kClump, kColour, kTExit, kXExit, kYExit, kVx, kVy, kTBar, kYBar, kNozzle, kTOpen, kTClose,
-              kScheduled, kRowWidth };
+              kScheduled, kNeighbour, kRowWidth };
 
 }  // namespace
 
@@ -98,6 +99,10 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
         args.fail("nozzles expects N >= 1 and y_lo < y_hi");
       nozzles_given = true;
       iarg += 4;
+    } else if (args.is(iarg, "neighbor_radius")) {
+      neighbour_radius_ = args.number(iarg + 1, "neighbor_radius");
+      if (!(neighbour_radius_ >= 0.0)) args.fail("neighbor_radius expects a distance >= 0");
+      iarg += 2;
     } else if (args.is(iarg, "flush")) {
       flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
@@ -247,10 +252,17 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
   const double t_bar = at->t, y_bar = at->y;
   const int colour = colours_.colour_class(body.type);
   const int nozzle = nozzle_at(y_bar);
+  // The tracker's rule (sorter::tracking::ValveScheduler): a body within neighbor_radius of its
+  // valve's border straddles the neighbour's jet too, which opens with its own.
+  int neighbour = -1;
+  if (neighbour_radius_ > 0.0)
+    for (const double y : {y_bar - neighbour_radius_, y_bar + neighbour_radius_})
+      if (nozzle_at(y) != nozzle) neighbour = nozzle_at(y);
   const double t_open = t_bar - 0.5 * duration_, t_close = t_bar + 0.5 * duration_;
   const bool schedule = actuator_ && colour == 1;
   if (schedule) {
     actuator_->schedule_opening(nozzle, t_open, t_close);
+    if (neighbour >= 0) actuator_->schedule_opening(neighbour, t_open, t_close);
     targeted_.insert({body.clump, body.tag});
   }
   counts_[0] += 1.0;
@@ -272,6 +284,7 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
   row[kTOpen] = t_open;
   row[kTClose] = t_close;
   row[kScheduled] = schedule ? 1 : 0;
+  row[kNeighbour] = neighbour;
   rows_.insert(rows_.end(), row, row + kRowWidth);
 }
 
@@ -285,10 +298,10 @@ void FixSorterPredict::flush() {
   sort_rows(all, kRowWidth, {kTExit, kClump, kId});
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(out, "%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f\n",
+    std::fprintf(out, "%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f,%.0f\n",
                  row[kModel] == 0 ? "linescan" : "idealcv", row[kId], row[kClump], row[kColour], row[kTExit],
                  row[kXExit], row[kYExit], row[kVx], row[kVy], row[kTBar], row[kYBar], row[kNozzle], row[kTOpen],
-                 row[kTClose], row[kScheduled]);
+                 row[kTClose], row[kScheduled], row[kNeighbour]);
   }
   std::fflush(out);
 }

@@ -60,6 +60,7 @@ class FixSorterPredict : public Fix {
   sorter::tracking::BeltFlight flight_;
   bool release_given_ = false;
   double duration_ = 0.005;      // valve activation d [s]
+  double neighbour_radius_ = 0.0;  // keyword neighbor_radius: open the neighbour too this near a border
   std::string actuator_id_;
   ValveActuator *actuator_ = nullptr;
   int nozzles_ = 16;             // valve strips for the nozzle column without an actuator

@@ -18,6 +18,9 @@ noise      the example with the line-scan camera's centroid error (-var noise 1 
            prediction starts from the crossing seen dx / v_pr early and dy aside, (dx, dy) with
            mean 0 and SD 1 mm over the bodies; t_bar, y_bar follow from the crossing seen; ideal CV
            as without. With --np 2: the same files as on one rank.
+neighbour  the example with neighbor_radius 2 mm for ideal CV: a body whose predicted y lies within
+           2 mm of its valve's border names the neighbouring valve (the tracker's rule), every
+           other body none; without the keyword no body names one.
 bad_input  wrong arguments stop with an error that names the style and the mistake"""
 import math
 import os
@@ -56,13 +59,23 @@ def close(a, b, tolerance, what):
     sr.check(abs(a - b) <= tolerance, "%s: %.9f, expected %.9f" % (what, a, b))
 
 
-def check_predictions(run_dir, noise_sd=0.0, jets=None):
+def expected_neighbour(y_bar, nozzle, radius):
+    """The valve beside `nozzle` whose border y_bar lies within `radius` of, or -1."""
+    offset = (y_bar - Y_MIN) - nozzle * PITCH
+    if radius > 0 and offset < radius and nozzle > 0:
+        return nozzle - 1
+    if radius > 0 and PITCH - offset < radius and nozzle < 15:
+        return nozzle + 1
+    return -1
+
+
+def check_predictions(run_dir, noise_sd=0.0, jets=None, neighbour_radius=0.0):
     preliminary = first_forward(sr.read_csv(os.path.join(run_dir, "preliminary.csv")), 0.0)
     truth = sr.read_csv(os.path.join(run_dir, "crossings.csv"))
     belt_end, bar = first_forward(truth, 0.0), first_forward(truth, BAR, "jets")
     vertical_bar, free = first_forward(truth, BAR), first_forward(truth, FREE_FLIGHT_X)
     v_pr = sum(r["vx"] for r in preliminary.values()) / len(preliminary)
-    worst, errors, off_plane = {}, [], 0.0
+    worst, errors, off_plane, neighbours = {}, [], 0.0, 0
     for model in ("linescan", "idealcv"):
         rows = sr.read_csv(os.path.join(run_dir, model + ".csv"))
         sr.check(sorted(r["id"] for r in rows) == sorted(belt_end), "%s: not one prediction per body" % model)
@@ -89,6 +102,10 @@ def check_predictions(run_dir, noise_sd=0.0, jets=None):
             close(p["y_bar"], y_bar, 2e-9, what + " y_bar")
             nozzle = min(max(int((y_bar - Y_MIN) // PITCH), 0), 15)
             sr.check(p["nozzle"] == nozzle, "%s: nozzle %d, expected %d" % (what, p["nozzle"], nozzle))
+            radius = neighbour_radius if model == "idealcv" else 0.0
+            sr.check(p["neighbor"] == expected_neighbour(p["y_bar"], nozzle, radius), "%s: neighbour %d, expected %d" %
+                     (what, p["neighbor"], expected_neighbour(p["y_bar"], nozzle, radius)))
+            neighbours += p["neighbor"] >= 0
             close(p["t_open"], t_bar - DURATION / 2, 2e-9, what + " t_open")
             close(p["t_close"], t_bar + DURATION / 2, 2e-9, what + " t_close")
             sr.check(p["scheduled"] == 0, what + ": scheduled a valve without an actuator")
@@ -109,6 +126,9 @@ def check_predictions(run_dir, noise_sd=0.0, jets=None):
                 close(t_free, actual["t"], 1e-6, what + ": the jets' crossing from free flight")
                 off_plane = max(off_plane, abs(vertical_bar[p["id"]]["t"] - actual["t"]))
     sr.check(worst["idealcv"] < worst["linescan"], "ideal CV is not closer to the truth than line scan: %s" % worst)
+    sr.check(not neighbour_radius or neighbours > 0, "no body near a valve border: the neighbour rule was not tried")
+    if neighbour_radius:
+        print("%d bodies name a neighbouring valve within %g m of a border" % (neighbours, neighbour_radius))
     if jets:  # bodies off the mean path meet tilted jets away from x = 0.075: timing for it would miss
         sr.check(off_plane > 1e-3, "the jets' plane crossings are all within 1 ms of the vertical plane's")
         print("largest |jets' plane - vertical plane| crossing time: %.3e s" % off_plane)
@@ -147,6 +167,7 @@ BAD_ARGUMENTS = (
     ("linescan 1.0 file p.csv jets -0.02 0.6 0.8", "linescan with tilted jets expects 'release_z Z'"),
     ("idealcv file p.csv release_z 0.001", "keyword 'release_z' is the line scan's assumption"),
     ("idealcv file p.csv gravity -9.81", "gravity expects g >= 0"),
+    ("idealcv file p.csv neighbor_radius -0.001", "neighbor_radius expects a distance >= 0"),
 )
 
 
@@ -154,11 +175,13 @@ def check_bad_input(args):
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/predict", BAD_ARGUMENTS, files=("malformed.csv",))
 
 
-def check_example(args, noise_sd=0.0, jets=None):
-    variables = dict({"noise": noise_sd} if noise_sd else {}, **(jets or {})) or None
+def check_example(args, noise_sd=0.0, jets=None, neighbour_radius=0.0):
+    variables = dict({"noise": noise_sd} if noise_sd else {}, **(jets or {}))
+    if neighbour_radius:
+        variables["neighbor_radius"] = neighbour_radius
     run_dir, _ = sr.run_scene(args, EXAMPLE, "in.predict", "np%d" % args.np, np=args.np, files=("belt.stl",),
-                              variables=variables)
-    check_predictions(run_dir, noise_sd, jets)
+                              variables=variables or None)
+    check_predictions(run_dir, noise_sd, jets, neighbour_radius)
     if args.np > 1:
         sr.compare_with_serial(args, run_dir, OUTPUTS, lambda: sr.run_scene(
             args, EXAMPLE, "in.predict", "np1", files=("belt.stl",), variables=variables)[0])
@@ -167,4 +190,5 @@ def check_example(args, noise_sd=0.0, jets=None):
 if __name__ == "__main__":
     sr.run_scenes(__doc__, {"example": check_example, "noise": lambda args: check_example(args, 1.0e-3),
                             "jets": lambda args: check_example(args, jets=TILTED),
+                            "neighbour": lambda args: check_example(args, neighbour_radius=0.002),
                             "bad_input": check_bad_input})
