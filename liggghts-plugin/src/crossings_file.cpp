@@ -1,29 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "crossings_file.h"
 
+#include "csv_fields.h"
+
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
-
-namespace {
-
-std::vector<std::string> split(const std::string &line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-}  // namespace
 
 BeltEndSpeed mean_crossing_speed(const std::string &path, double plane_x) {
   std::ifstream in(path);
@@ -31,7 +19,7 @@ BeltEndSpeed mean_crossing_speed(const std::string &path, double plane_x) {
 
   std::string line;
   if (!std::getline(in, line)) throw CrossingsFileError(path + ": empty file, expected the header of sorter/crossings");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
   for (const char *name : {"id", "clump", "dim", "plane", "direction", "t", "vx"})
@@ -43,16 +31,14 @@ BeltEndSpeed mean_crossing_speed(const std::string &path, double plane_x) {
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
-    const std::vector<std::string> fields = split(line);
+    const std::vector<std::string> fields = split_csv_line(line);
     if (fields.size() != header.size())
       throw CrossingsFileError(path + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
                                " fields, expected " + std::to_string(header.size()));
     const auto number = [&](const char *name) {
       const std::string &text = fields[column.at(name)];
-      char *end = nullptr;
-      errno = 0;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value))
+      double value = 0.0;
+      if (!parse_finite(text, value))
         throw CrossingsFileError(path + ":" + std::to_string(line_number) + ": column " + name +
                                  ": expected a number, got '" + text + "'");
       return value;

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "departure_record.h"
 
+#include "csv_fields.h"
+
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace LAMMPS_NS {
 
@@ -41,20 +41,15 @@ std::vector<Departure> read_departures(const std::string &path) {
   for (long number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(number) + ": ";
-    std::vector<std::string> fields;
-    std::stringstream split(line);
-    for (std::string field; std::getline(split, field, ',');) fields.push_back(field);
+    const std::vector<std::string> fields = split_csv_line(line);
     if (fields.size() != kColumns)
       throw DepartureRecordError(where + std::to_string(fields.size()) + " fields, expected " +
                                  std::to_string(kColumns));
     int column = 0;
     const auto number_at = [&](bool whole) {
       const std::string &text = fields[column++];
-      char *end = nullptr;
-      errno = 0;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value) ||
-          (whole && value != std::floor(value)))
+      double value = 0.0;
+      if (!parse_finite(text, value) || (whole && value != std::floor(value)))
         throw DepartureRecordError(where + "column " + std::to_string(column) + ": expected " +
                                    (whole ? "a whole number" : "a finite number") + ", got '" + text + "'");
       return value;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fix_sorter_valves.h"
 
+#include "csv_fields.h"
 #include "fix_args.h"
 #include "gather_rows.h"
 #include "valve_actuator.h"
@@ -13,11 +14,9 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 namespace LAMMPS_NS {
@@ -27,14 +26,6 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/valves";
-
-std::vector<std::string> split(const std::string &line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 }  // namespace
 
@@ -83,7 +74,7 @@ std::vector<FixSorterValves::Command> FixSorterValves::read(const std::string &p
   if (!in) throw std::runtime_error(path + ": cannot read (" + std::strerror(errno) + ")");
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty file, expected a header with nozzle,t_open,t_close");
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = split_csv_line(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
   std::vector<std::string> wanted = {"nozzle", "t_open", "t_close"};
@@ -94,17 +85,15 @@ std::vector<FixSorterValves::Command> FixSorterValves::read(const std::string &p
   for (long number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(number) + ": ";
-    const std::vector<std::string> fields = split(line);
+    const std::vector<std::string> fields = split_csv_line(line);
     if (fields.size() != header.size())
       throw std::runtime_error(where + std::to_string(fields.size()) + " fields, expected " +
                                std::to_string(header.size()));
     if (!select_column_.empty() && fields[column.at(select_column_)] != select_value_) continue;
     const auto number_of = [&](const char *name) {
       const std::string &text = fields[column.at(name)];
-      char *end = nullptr;
-      errno = 0;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(value))
+      double value = 0.0;
+      if (!parse_finite(text, value))
         throw std::runtime_error(where + "column " + name + ": expected a finite number, got '" + text + "'");
       return value;
     };

@@ -85,6 +85,17 @@ def check_bad_arguments(args, scene_dir, input_name, style, cases, files=(), var
         print("%-50s -> %s" % (arguments, errors[0]))
 
 
+def write_files(directory, texts):
+    """Writes {name: text} into directory (made if need be); returns the paths, for run_scene's files."""
+    os.makedirs(directory, exist_ok=True)
+    paths = []
+    for name, text in texts.items():
+        with open(os.path.join(directory, name), "w") as f:
+            f.write(text)
+        paths.append(os.path.join(directory, name))
+    return paths
+
+
 def read_csv(path):
     """Rows of a CSV file as dicts; values that are numbers become floats."""
     def value(text):

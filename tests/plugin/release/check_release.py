@@ -133,13 +133,7 @@ BAD_DEPARTURES = (
 
 
 def check_bad_input(args):
-    directory = os.path.join(args.workdir, "records")
-    os.makedirs(directory, exist_ok=True)
-    files = []
-    for name, text in RECORDS.items():
-        with open(os.path.join(directory, name), "w") as f:
-            f.write(text)
-        files.append(os.path.join(directory, name))
+    files = sr.write_files(os.path.join(args.workdir, "records"), RECORDS)
     for style, cases in (("sorter/release", BAD), ("sorter/departures", BAD_DEPARTURES)):
         for variables, arguments, expected in cases:
             sr.check_bad_arguments(args, HERE, "in.bad_arguments", style, [(arguments, expected)], files=files,

@@ -68,13 +68,7 @@ BAD = (
 
 
 def check_bad_input(args):
-    directory = os.path.join(args.workdir, "files")
-    os.makedirs(directory, exist_ok=True)
-    files = []
-    for name, text in FILES.items():
-        with open(os.path.join(directory, name), "w") as f:
-            f.write(text)
-        files.append(os.path.join(directory, name))
+    files = sr.write_files(os.path.join(args.workdir, "files"), FILES)
     sr.check_bad_arguments(args, HERE, "in.bad_arguments", "sorter/valves", BAD, files=files,
                            variables={"field": os.path.abspath(FIELD)})
     # select: only the red row is opened (the run reads one opening).
