@@ -16,7 +16,7 @@ const char *const kDepartureHeader =
 
 namespace {
 
-constexpr int kColumns = 23;
+constexpr int kColumns = kDepartureRowWidth;
 
 void put(FILE *out, double value) { std::fprintf(out, ",%.17g", value); }
 
@@ -29,6 +29,36 @@ void write_departure(FILE *out, const Departure &d) {
     for (int k = 0; k < 3; ++k) put(out, vector[k]);
   for (int k = 0; k < 4; ++k) put(out, d.quat[k]);
   std::fputc('\n', out);
+}
+
+void departure_to_row(const Departure &d, double *row) {
+  int k = 0;
+  row[k++] = static_cast<double>(d.id);
+  row[k++] = static_cast<double>(d.step);
+  row[k++] = d.t;
+  row[k++] = d.clump_type;
+  row[k++] = d.type;
+  row[k++] = d.color;
+  row[k++] = d.mass;
+  for (const double *vector : {d.x, d.v, d.omega, d.angmom})
+    for (int i = 0; i < 3; ++i) row[k++] = vector[i];
+  for (int i = 0; i < 4; ++i) row[k++] = d.quat[i];
+}
+
+Departure departure_from_row(const double *row) {
+  Departure d{};
+  int k = 0;
+  d.id = static_cast<long>(row[k++]);
+  d.step = static_cast<long>(row[k++]);
+  d.t = row[k++];
+  d.clump_type = static_cast<int>(row[k++]);
+  d.type = static_cast<int>(row[k++]);
+  d.color = static_cast<int>(row[k++]);
+  d.mass = row[k++];
+  for (double *vector : {d.x, d.v, d.omega, d.angmom})
+    for (int i = 0; i < 3; ++i) vector[i] = row[k++];
+  for (int i = 0; i < 4; ++i) d.quat[i] = row[k++];
+  return d;
 }
 
 std::vector<Departure> read_departures(const std::string &path) {

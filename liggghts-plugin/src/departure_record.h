@@ -40,6 +40,12 @@ class DepartureRecordError : public std::runtime_error {
 extern const char *const kDepartureHeader;
 void write_departure(FILE *out, const Departure &d);
 
+// A departure as kDepartureRowWidth doubles, the Departure fields in order: how ranks exchange
+// them (gather_rows, MPI_Bcast).
+constexpr int kDepartureRowWidth = 23;
+void departure_to_row(const Departure &d, double *row);
+Departure departure_from_row(const double *row);
+
 // Every row of a record, in file order. Throws DepartureRecordError naming the file and line for an
 // unreadable file, a wrong header, a malformed or non-finite field, or rows out of step order.
 std::vector<Departure> read_departures(const std::string &path);

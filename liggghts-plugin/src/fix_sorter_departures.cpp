@@ -24,39 +24,6 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/departures";
-// A departure as a row of doubles for gather_rows: the Departure fields in order.
-constexpr int kRowWidth = 23;
-
-void to_row(const Departure &d, double *row) {
-  int k = 0;
-  row[k++] = static_cast<double>(d.id);
-  row[k++] = static_cast<double>(d.step);
-  row[k++] = d.t;
-  row[k++] = d.clump_type;
-  row[k++] = d.type;
-  row[k++] = d.color;
-  row[k++] = d.mass;
-  for (const double *vector : {d.x, d.v, d.omega, d.angmom})
-    for (int i = 0; i < 3; ++i) row[k++] = vector[i];
-  for (int i = 0; i < 4; ++i) row[k++] = d.quat[i];
-}
-
-Departure from_row(const double *row) {
-  Departure d{};
-  int k = 0;
-  d.id = static_cast<long>(row[k++]);
-  d.step = static_cast<long>(row[k++]);
-  d.t = row[k++];
-  d.clump_type = static_cast<int>(row[k++]);
-  d.type = static_cast<int>(row[k++]);
-  d.color = static_cast<int>(row[k++]);
-  d.mass = row[k++];
-  for (double *vector : {d.x, d.v, d.omega, d.angmom})
-    for (int i = 0; i < 3; ++i) vector[i] = row[k++];
-  for (int i = 0; i < 4; ++i) d.quat[i] = row[k++];
-  return d;
-}
-
 }  // namespace
 
 FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) : Fix(lammps, narg, arg) {
@@ -118,8 +85,8 @@ void FixSorterDepartures::post_integrate() {
     ms.omega(d.omega, ib);
     ms.angmom(d.angmom, ib);
     ms.quat(d.quat, ib);
-    rows_.resize(rows_.size() + kRowWidth);
-    to_row(d, &rows_[rows_.size() - kRowWidth]);
+    rows_.resize(rows_.size() + kDepartureRowWidth);
+    departure_to_row(d, &rows_[rows_.size() - kDepartureRowWidth]);
   }
 }
 
@@ -134,9 +101,9 @@ void FixSorterDepartures::flush() {
   rows_.clear();
   FILE *out = file_->stream();
   if (!out) return;
-  sort_rows(all, kRowWidth, {1, 0});  // step, id
-  for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
-    const Departure d = from_row(&all[r]);
+  sort_rows(all, kDepartureRowWidth, {1, 0});  // step, id
+  for (std::size_t r = 0; r < all.size(); r += kDepartureRowWidth) {
+    const Departure d = departure_from_row(&all[r]);
     if (!written_.insert(d.id).second) continue;  // back over the plane and out again: departs once
     write_departure(out, d);
     departed_ += 1.0;

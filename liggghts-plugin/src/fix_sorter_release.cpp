@@ -29,7 +29,6 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/release";
-constexpr int kFields = 23;  // a Departure as doubles, for the broadcast
 
 }  // namespace
 
@@ -73,12 +72,8 @@ void FixSorterRelease::load(const std::string &path) {
   if (comm->me == 0) {
     try {
       for (const Departure &d : read_departures(path)) {
-        const double row[kFields] = {static_cast<double>(d.id), static_cast<double>(d.step), d.t,
-                                     static_cast<double>(d.clump_type), static_cast<double>(d.type),
-                                     static_cast<double>(d.color), d.mass, d.x[0], d.x[1], d.x[2], d.v[0], d.v[1],
-                                     d.v[2], d.omega[0], d.omega[1], d.omega[2], d.angmom[0], d.angmom[1],
-                                     d.angmom[2], d.quat[0], d.quat[1], d.quat[2], d.quat[3]};
-        flat.insert(flat.end(), row, row + kFields);
+        flat.resize(flat.size() + kDepartureRowWidth);
+        departure_to_row(d, &flat[flat.size() - kDepartureRowWidth]);
       }
       if (flat.empty()) problem = path + ": no departure in the record: nothing to release";
     } catch (const DepartureRecordError &e) {
@@ -91,25 +86,7 @@ void FixSorterRelease::load(const std::string &path) {
   MPI_Bcast(&size, 1, MPI_LONG, 0, world);
   flat.resize(static_cast<std::size_t>(size));
   MPI_Bcast(flat.data(), static_cast<int>(size), MPI_DOUBLE, 0, world);
-  for (std::size_t r = 0; r < flat.size(); r += kFields) {
-    const double *f = &flat[r];
-    Departure d{};
-    d.id = static_cast<long>(f[0]);
-    d.step = static_cast<long>(f[1]);
-    d.t = f[2];
-    d.clump_type = static_cast<int>(f[3]);
-    d.type = static_cast<int>(f[4]);
-    d.color = static_cast<int>(f[5]);
-    d.mass = f[6];
-    for (int k = 0; k < 3; ++k) {
-      d.x[k] = f[7 + k];
-      d.v[k] = f[10 + k];
-      d.omega[k] = f[13 + k];
-      d.angmom[k] = f[16 + k];
-    }
-    for (int k = 0; k < 4; ++k) d.quat[k] = f[19 + k];
-    record_.push_back(d);
-  }
+  for (std::size_t r = 0; r < flat.size(); r += kDepartureRowWidth) record_.push_back(departure_from_row(&flat[r]));
 }
 
 // The belt stage's clock: one step before the first departure, at that step's time. Every later
