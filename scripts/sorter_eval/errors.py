@@ -4,8 +4,8 @@ plane (the plane that holds the jets' axes, which every predictor times the open
 docs/separation.md), and where its undisturbed flight path met the jets.
 
 A valve that was open while a body crossed the jets' plane and still did not eject it points at
-the jet: the body passed below the outlets, beside its valve's band (straddling the closed
-neighbour's), or through the jet, which was too weak for it (or another body knocked it back:
+the jet: the body passed below the outlets, beyond the bar's end, beside its valve's band
+(straddling the closed neighbour's), or through the jet, which was too weak for it (or another body knocked it back:
 the records cannot tell these two apart). A valve that opened for another body points at a
 shared jet (by-catch); no valve near a red body points at the prediction. The flight path is
 the ballistic one from the belt end: where the body would have met the jets had they not
@@ -37,10 +37,12 @@ CLASSES = {
 }
 # Where a body with its own valve open met the jets (the `met` column).
 BELOW_OUTLETS = "below_outlets"
+OFF_BAR = "off_bar"
 BESIDE_BAND = "beside_band"
 IN_JET = "in_jet"
 MEETINGS = {
     BELOW_OUTLETS: "below the outlets (behind the jets' start)",
+    OFF_BAR: "beyond the bar's end (in no valve's band)",
     BESIDE_BAND: "beside its valve's band (within the border margin of the neighbour's)",
     IN_JET: "in its valve's jet",
 }
@@ -105,6 +107,7 @@ class BodyDiagnosis:
     aim_offset_mm: float      # undisturbed path at the bar plane minus the jet axis there (vertical)
     along_jet_mm: float       # where it meets the jets' plane, from the outlets along the jets (< 0: below)
     border_mm: float          # from there to the nearest border of its valve's band, across the belt
+                              # (< 0: beyond the bar's end by that much)
     met: str                  # for OWN_OPEN: where it met the jets (MEETINGS), else ""
 
     @property
@@ -164,7 +167,8 @@ def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), ba
         to_border = min(lane, bar.pitch - lane)
         met = ""
         if cls == OWN_OPEN:
-            met = BELOW_OUTLETS if along < 0.0 else BESIDE_BAND if to_border < border else IN_JET
+            met = (BELOW_OUTLETS if along < 0.0 else OFF_BAR if to_border < 0.0 else
+                   BESIDE_BAND if to_border < border else IN_JET)
         out.append(BodyDiagnosis(body, red, rejected, valve, cls, offset * 1e3 if offset is not None else nan, aim,
                                  along * 1e3, to_border * 1e3, met))
     return out

@@ -252,10 +252,16 @@ class WronglySorted(unittest.TestCase):
         self.assertEqual(found[4].cls, errors.NONE_NEAR)
         self.assertAlmostEqual(found[4].offset_ms, -2999.373, places=3)
         self.assertEqual(found[5].cls, errors.NO_CROSSING)
+        # a body at y = 0.095 (5 mm beyond the bar's end) is valve 15's, met beyond the bar
+        off = write(self.run, "off.csv", ERROR_CROSSINGS.replace("4,1,2,1,x,0,+1,4.0,0,0.0,", "4,1,2,1,x,0,+1,4.0,0,0.095,"))
+        late = errors.valve_openings(write(self.run, "late.csv", ERROR_COMMANDS + "40,15,4.07,4.08\n"))
+        beyond = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"), off, late, self.jet)}[4]
+        self.assertEqual((beyond.valve, beyond.cls, beyond.met), (15, errors.OWN_OPEN, errors.OFF_BAR))
+        self.assertAlmostEqual(beyond.border_mm, -5.0, places=6)
         text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
         self.assertIn("| own valve open at the jets | 0 | 1 | 0 | 0 |", text)
         self.assertIn("| own valve open within the margin, not at the jets | 0 | 0 | 1 | 0 |", text)
-        self.assertIn("| red, missed | 1 | 0 | 1 | 0 | 23.9 |", text)
+        self.assertIn("| red, missed | 1 | 0 | 0 | 1 | 0 | 23.9 |", text)
         self.assertIn("| all | 1 | 2 | 1 | 1 |", text)
 
     def test_bad_records(self):
