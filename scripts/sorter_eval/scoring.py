@@ -219,7 +219,8 @@ def separation_verdicts(pooled):
             apart = a_hi < b_lo or b_hi < a_lo
             verdicts.append(f"- {a} and {b}: " + ("told apart (the intervals do not overlap)" if apart else
                                                   "not told apart: the intervals overlap, these bodies are too few "
-                                                  "to separate the two models"))
+                                                  "to separate the two models (the full-size cases: "
+                                                  "docs/benchmarks.md)"))
     return "\n".join(lines + [""] + verdicts) + "\n"
 
 
