@@ -155,8 +155,8 @@ void FixSorterRelease::release_due() {
   Multisphere &ms = multisphere_->data();
   const int bodies_before = ms.n_body();
   std::vector<const Departure *> mine;
-  int spheres = 0;
-  for (; next_ < record_.size() && record_[next_].step == update->ntimestep; ++next_) {
+  int spheres = 0, due = 0;
+  for (; next_ < record_.size() && record_[next_].step == update->ntimestep; ++next_, ++due) {
     const Departure &d = record_[next_];
     double centre[3] = {d.x[0], d.x[1], d.x[2]};
     if (!domain->is_in_subdomain(centre)) continue;
@@ -189,7 +189,11 @@ void FixSorterRelease::release_due() {
   int released_here = static_cast<int>(mine.size()), released_all = 0, spheres_all = 0;
   MPI_Allreduce(&released_here, &released_all, 1, MPI_INT, MPI_SUM, world);
   MPI_Allreduce(&spheres, &spheres_all, 1, MPI_INT, MPI_SUM, world);
-  if (released_all == 0) return;
+  if (released_all != due)
+    error->all(FLERR, ("Fix sorter/release: " + std::to_string(due - released_all) + " of the " + std::to_string(due) +
+                       " bodies that departed at step " + std::to_string(update->ntimestep) +
+                       " lie in no subdomain of this run: its box must hold the departure plane")
+                          .c_str());
   atom->tag_extend();
   atom->natoms += spheres_all;
   atom->nghost = 0;

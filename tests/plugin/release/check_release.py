@@ -109,6 +109,7 @@ RECORDS = {
     "clock.csv": GOOD + ROW % (1, 100, "0.001") + ROW % (2, 200, "0.003"),
     "type.csv": GOOD + (ROW % (1, 100, "0.001")).replace(",1,2,1,7.14", ",7,2,1,7.14"),
     "empty.csv": GOOD,
+    "outside.csv": GOOD + (ROW % (1, 100, "0.001")).replace(",0.01,0,0,1,", ",0.2,0,0,1,"),
 }
 BAD = (
     ({}, "", "expects the keyword 'file FILE'"),
@@ -120,6 +121,7 @@ BAD = (
     ({}, "file clock.csv", "body 2 departed at step 200, t = 0.003000 s, which is t = 0.002000 s"),
     ({}, "file empty.csv", "empty.csv: no departure in the record"),
     ({}, "file good.csv speed 3", "unknown keyword 'speed'"),
+    ({}, "file outside.csv", "1 of the 1 bodies that departed at step 100 lie in no subdomain of this run"),
     ({"run": 1}, "file good.csv", "must be defined before the first run"),
     ({"bodies": 0}, "file good.csv", "releases multi-sphere bodies; define fix multisphere"),
     ({}, "file type.csv", "body 1 is of clump type 7, and no particletemplate/multisphere of this run has that type"),
