@@ -230,7 +230,7 @@ int FixSorterPredict::nozzle_at(double y) const {
 }
 
 // Both fly the body from its belt-end crossing to the plane of the jets (docs/separation.md);
-// for vertical jets that is DESIGN §4's plane x = bar:
+// for vertical jets that is the paper's plane x = bar:
 //   line scan: the scene's mean flight path at v_pr from release_z: t = t0 + (bar - belt_end) / v_pr
 //              for a plane through the path's aim point, y = y0;
 //   ideal CV:  the body's own centre and velocity at the belt end, in free fall beyond it.

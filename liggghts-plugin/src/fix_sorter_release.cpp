@@ -136,10 +136,6 @@ void FixSorterRelease::init() {
                           .c_str());
 }
 
-FixTemplateMultisphere *FixSorterRelease::template_for(const Departure &d) const {
-  return templates_.at(d.clump_type);
-}
-
 void FixSorterRelease::schedule_next() { next_reneighbor = next_ < record_.size() ? record_[next_].step : -1; }
 
 void FixSorterRelease::pre_exchange() {
@@ -160,7 +156,7 @@ void FixSorterRelease::release_due() {
     const Departure &d = record_[next_];
     double centre[3] = {d.x[0], d.x[1], d.x[2]};
     if (!domain->is_in_subdomain(centre)) continue;
-    FixTemplateMultisphere *tmpl = template_for(d);
+    FixTemplateMultisphere *tmpl = templates_.at(d.clump_type);
     tmpl->randomize_single();
     auto *pti = static_cast<ParticleToInsertMultisphere *>(tmpl->pti);
     if (pti->atom_type != d.type || std::fabs(pti->mass_ins - d.mass) > 1e-9 * d.mass)

@@ -35,7 +35,6 @@ class FixSorterRelease : public Fix {
   void load(const std::string &path);
   void start_clock();
   void release_due();
-  class FixTemplateMultisphere *template_for(const Departure &d) const;
   void schedule_next();
   void flush_map();
 

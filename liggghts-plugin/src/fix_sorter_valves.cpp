@@ -114,18 +114,18 @@ void FixSorterValves::init() {
   const int index = modify->find_fix(actuator_id_.c_str());
   if (index < 0)
     error->all(FLERR, ("Fix sorter/valves: actuator " + actuator_id_ + " is not a fix ID of this run").c_str());
-  auto *actuator = dynamic_cast<ValveActuator *>(modify->fix[index]);
-  if (!actuator)
+  actuator_ = dynamic_cast<ValveActuator *>(modify->fix[index]);
+  if (!actuator_)
     error->all(FLERR, ("Fix sorter/valves: actuator " + actuator_id_ + " (fix " + modify->fix[index]->style +
                        ") does not drive valves; use a sorter/nozzlebar fix")
                           .c_str());
   int bad = -1;
   for (const Command &c : commands_)
-    if (c.valve >= actuator->valve_count()) bad = c.valve;
+    if (c.valve >= actuator_->valve_count()) bad = c.valve;
   MPI_Bcast(&bad, 1, MPI_INT, 0, world);
   if (bad >= 0)
     error->all(FLERR, ("Fix sorter/valves: valve " + std::to_string(bad) + " does not exist: actuator " +
-                       actuator_id_ + " has " + std::to_string(actuator->valve_count()) + " valves")
+                       actuator_id_ + " has " + std::to_string(actuator_->valve_count()) + " valves")
                           .c_str());
 }
 
@@ -133,9 +133,8 @@ void FixSorterValves::init() {
 void FixSorterValves::setup(int) {
   if (sent_) return;
   sent_ = true;
-  auto *actuator = dynamic_cast<ValveActuator *>(modify->fix[modify->find_fix(actuator_id_.c_str())]);
   if (comm->me == 0)
-    for (const Command &c : commands_) actuator->schedule_opening(c.valve, c.t_open, c.t_close);
+    for (const Command &c : commands_) actuator_->schedule_opening(c.valve, c.t_open, c.t_close);
 }
 
 // The number of openings read.

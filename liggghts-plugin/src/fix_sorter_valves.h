@@ -36,6 +36,7 @@ class FixSorterValves : public Fix {
   std::vector<Command> read(const std::string &path) const;
 
   std::string actuator_id_;
+  class ValveActuator *actuator_ = nullptr;  // found in init()
   std::string select_column_, select_value_;
   std::vector<Command> commands_;  // rank 0's, in file order
   bool sent_ = false;

@@ -2,7 +2,7 @@
 """The flight from the belt end to the jets, as the predictors fly it (the C++ side is
 sorter::tracking::meet_jet_plane; docs/separation.md): constant velocity along x and y, free fall
 in z, into the plane that holds the jets' axes. With vertical jets that plane is x = bar_x and the
-flight is DESIGN §4's t = t0 + (bar_x - x0) / vx."""
+flight is the paper's t = t0 + (bar_x - x0) / vx."""
 import math
 import re
 from dataclasses import dataclass
@@ -87,10 +87,6 @@ class BeltFlight:
     where a camera that cannot see height starts each body's free fall."""
     jet: JetAxis
     release_z: float = 0.0
-
-    def from_belt_end(self, x0, z0, vx, vz):
-        """Seconds from (x0, z0) at the belt end to the jets' plane, or None."""
-        return self.jet.ballistic_crossing(x0, z0, vx, vz)
 
 
 def flight_from_geometry(path):

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Deviations of the three prediction models at the jets and the sorting quality (DESIGN §4 and
-§7; the jets' plane: docs/separation.md). Deviation = actual - predicted: time in ms, y in mm."""
+"""Deviations of the three prediction models at the jets and the sorting quality (the paper's
+models and scores; the jets' plane: docs/separation.md). Deviation = actual - predicted: time in ms, y in mm."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,10 +46,10 @@ def mean_belt_end_speed(belt_end):
 
 def line_scan_predictions(belt_end, v_pr, bar_x, belt_end_x=0.0, flight=None):
     """Every body on the mean flight path at v_pr from the release height to the jets' plane
-    (`flight`, a BeltFlight; default the vertical plane x = bar_x: DESIGN §4's
+    (`flight`, a BeltFlight; default the vertical plane x = bar_x: the paper's
     t = t0 + (bar - belt end) / v_pr), y = y0."""
     flight = flight or BeltFlight(vertical_plane(bar_x))
-    s = flight.from_belt_end(belt_end_x, flight.release_z, v_pr, 0.0)
+    s = flight.jet.ballistic_crossing(belt_end_x, flight.release_z, v_pr, 0.0)
     if s is None:
         raise InputError(f"the mean flight path at v_pr = {v_pr} m/s never meets the jets' plane")
     return {body: (c.t + s, c.y) for body, c in belt_end.items()}
@@ -57,13 +57,13 @@ def line_scan_predictions(belt_end, v_pr, bar_x, belt_end_x=0.0, flight=None):
 
 def ideal_cv_predictions(belt_end, bar_x, belt_end_x=0.0, flight=None):
     """Each particle's own centre and velocity at the belt end, in free fall to the jets' plane
-    (default the vertical plane x = bar_x: DESIGN §4's t = t0 + (bar - belt end) / vx)."""
+    (default the vertical plane x = bar_x: the paper's t = t0 + (bar - belt end) / vx)."""
     flight = flight or BeltFlight(vertical_plane(bar_x))
     out = {}
     for body, c in belt_end.items():
         if c.vx <= 0.0:
             continue  # a body that crossed backwards never reaches the jets
-        s = flight.from_belt_end(belt_end_x, c.z, c.vx, c.vz)
+        s = flight.jet.ballistic_crossing(belt_end_x, c.z, c.vx, c.vz)
         if s is not None:
             out[body] = (c.t + s, c.y + c.vy * s)
     return out

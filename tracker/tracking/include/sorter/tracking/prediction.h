@@ -34,7 +34,7 @@ struct BarCrossing {
 };
 
 /// The crossing of the jets' plane by `flight` (BeltFlight::meet_jets) from the filtered state;
-/// for vertical jets t = t_k + (bar_x - x_k) / vx, y = y_k + vy (t - t_k) (DESIGN §4). Nothing
+/// for vertical jets the paper's t = t_k + (bar_x - x_k) / vx, y = y_k + vy (t - t_k). Nothing
 /// when vx is below `min_speed` (the particle would never arrive, or the division would blow up)
 /// or the state is not finite.
 std::optional<BarCrossing> predict_bar_crossing(const ExitState& state, const NozzleBar& bar, const BeltFlight& flight,
