@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One view of the bodies a rank owns, the same for multi-sphere clumps and plain spheres, so that
-// every sorter fix reads positions, velocities and colours in one way (notes/liggghts-multisphere.md):
+// every sorter fix reads positions, velocities and colours in one way (docs/liggghts-multisphere.md):
 //  - a clump is a body of fix multisphere: its centre of mass, velocity and mass come from the body
 //    data (the spheres' rmass is the whole body's mass, their mean is not the centre of mass);
 //  - a sphere that belongs to no clump is a one-sphere body.
@@ -65,7 +65,7 @@ class BodyAccess {
   std::vector<int> sphere_index_;
 };
 
-// Colour classes of DESIGN §6 (0 = accept/blue, 1 = reject/red) from atom types. The keyword
+// Colour classes (0 = accept/blue, 1 = reject/red; docs/protocol.md) from atom types. The keyword
 // shared by all sorter fixes is `reject_types T1 [T2 ...]`: bodies of those atom types are class 1,
 // all others class 0. Default: reject_types 2.
 class ColourClasses {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Reading back the CSV of fix sorter/crossings, e.g. for the line-scan speed v_pr of DESIGN §4:
-// the mean belt-end velocity of all particles in a preliminary run without separation.
+// Reading back the CSV of fix sorter/crossings, e.g. for the line-scan speed v_pr: the mean
+// belt-end velocity of all particles in a preliminary run without separation
+// (doc/fix_sorter_predict.md).
 #ifndef LMP_SORTER_CROSSINGS_FILE_H
 #define LMP_SORTER_CROSSINGS_FILE_H
 

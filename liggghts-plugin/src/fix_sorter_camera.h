@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fix sorter/camera: the area camera over the belt end. Every 1/f s it publishes a frame of
-// the bodies inside its window (DESIGN §6) through the coupling protocol (DESIGN §5), waits for
+// the bodies inside its window through the coupling protocol (docs/protocol.md), waits for
 // the tracker's nozzle commands and hands them to the nozzle bar. Doc: doc/fix_sorter_camera.md.
 #ifdef FIX_CLASS
 

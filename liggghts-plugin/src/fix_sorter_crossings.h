@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fix ID group sorter/crossings dim c1 [c2 ...] file FILE [reject_types T ...] [flush N]
 // Records every crossing of a body's centre of mass through the planes dim = c_k, interpolated
-// within the time step: the ground truth of DESIGN §4 (belt end x = 0, nozzle bar x = 0.075).
+// within the time step: the ground truth of the predictions (belt end x = 0, nozzle bar x = 0.075;
+// docs/evaluation.md).
 #ifdef FIX_CLASS
 
 FixStyle(sorter/crossings,FixSorterCrossings)

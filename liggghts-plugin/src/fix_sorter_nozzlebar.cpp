@@ -300,7 +300,7 @@ void FixSorterNozzlebar::schedule_opening(int valve, double t_open, double t_clo
     fail_one("valve " + std::to_string(valve) + " does not exist (valves 0 to " + std::to_string(bar_->valves() - 1) + ")");
   if (!std::isfinite(t_open) || !std::isfinite(t_close) || !(t_open <= t_close))
     fail_one("valve " + std::to_string(valve) + ": an opening needs finite times with t_open <= t_close");
-  // The protocol allows a zero-length command (DESIGN §6: close not before open): it opens nothing.
+  // The protocol allows a zero-length command (close not before open, docs/protocol.md): it opens nothing.
   if (t_open == t_close) return;
   pending_.push_back({valve, t_open, t_close});
 }

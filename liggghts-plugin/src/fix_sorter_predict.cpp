@@ -146,7 +146,8 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
 
 FixSorterPredict::~FixSorterPredict() { flush(); }
 
-// v_pr = the mean belt-end velocity of all bodies in a preliminary run (DESIGN §4), read on rank 0.
+// v_pr = the mean belt-end velocity of all bodies in a preliminary run (the line-scan model), read
+// on rank 0.
 double FixSorterPredict::read_linescan_speed(const std::string &path) {
   double speed = 0.0;
   std::string problem;

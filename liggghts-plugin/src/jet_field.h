@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The steady jet of one valve on a regular grid of cubes (the file format agreed with the
-// OpenFOAM export: docs in doc/fix_sorter_nozzlebar.txt), and a bar of identical valves
+// OpenFOAM export: docs/jet-field-format.md), and a bar of identical valves
 // placed side by side that samples the combined field of the open ones. No LIGGGHTS.
 #ifndef SORTER_JET_FIELD_H
 #define SORTER_JET_FIELD_H

@@ -16,8 +16,8 @@ class ValveActuator {
 
   virtual int valve_count() const = 0;
 
-  // The valve whose strip of the belt width contains y (DESIGN §4: floor((y - y_min) / pitch),
-  // clamped to the bar).
+  // The valve whose strip of the belt width contains y (floor((y - y_min) / pitch), clamped to
+  // the bar; docs/protocol.md, 'Valves').
   virtual int valve_at(double y) const = 0;
 
   // Opens `valve` over [t_open, t_close] in simulation time [s]. An opening that begins

@@ -8,7 +8,7 @@ outlet plane), as openfoam-case/ makes it. Each mesh cell contributes to every c
 overlaps with the overlap volume as weight, so no cube inside the air is left empty and
 the box's velocity integral is kept exactly. The box is then trimmed to the jet contour:
 a cube is kept where |U| >= trim-fraction x the largest |U| of its s-layer. The result
-is written in the format of team/JET_FIELD_FORMAT.md (sorter-jet-field 1).
+is written in the format sorter-jet-field 1 (docs/jet-field-format.md).
 
 Before anything is written the export checks that the case converged (final initial
 residuals and steady centreline probes, see --max-residual and --probe-tolerance), that

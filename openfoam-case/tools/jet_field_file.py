@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Read and check a jet field file (format sorter-jet-field 1, team/JET_FIELD_FORMAT.md).
+"""Read and check a jet field file (format sorter-jet-field 1, docs/jet-field-format.md).
 
 As a program: check the files given and print a one-line summary of each, or compare two
 fields on the same grid:  jet_field_file.py FILE...  |  jet_field_file.py --compare A B

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Write system/blockMeshDict for one sorter valve and the air in front of it.
 
-The case frame is the jet field's local frame (JET_FIELD_FORMAT.md), in mm:
+The case frame is the jet field's local frame (docs/jet-field-format.md), in mm:
 x = a along the nozzle bar, y = b, z = s the jet axis; the origin is the centre
 of the outlet group on the outlet plane (the face of the nozzle bar, z = 0).
 

@@ -4,7 +4,7 @@
 belt_end.dump: spheres with 0 < x < 6 mm every 0.5 ms (columns id mol type mass x y z vx vy vz)
 flight.dump:   spheres with x > 0 every 1 ms (columns id mol type x y z vx vy vz)
 
-A clump's spheres all carry the body's mass (notes/liggghts-multisphere.md), so `mass` of
+A clump's spheres all carry the body's mass (docs/liggghts-multisphere.md), so `mass` of
 any sphere is the body's mass. Body positions here are the mean of its sphere centres,
 which differs from the centre of mass by up to about a millimetre for lopsided clumps:
 good enough for placing the splitter and measuring flow, not for scoring predictions

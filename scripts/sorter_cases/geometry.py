@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Sorter geometry from a few parameters, in the frame of DESIGN.md section 2:
+"""Sorter geometry from a few parameters, in the sorter's frame (docs/protocol.md):
 x along the belt with the belt end at x = 0, y across (belt y in [-0.09, 0.09]), z up with
 the belt's top surface at z = 0. Metres.
 

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Scoring of sorter runs (DESIGN §7): prediction deviations at the nozzle bar and sorting quality."""
+"""Scoring of sorter runs (docs/evaluation.md): prediction deviations at the nozzle bar and sorting quality."""

@@ -50,7 +50,7 @@ MEETINGS = {
 
 @dataclass(frozen=True)
 class NozzleBar:
-    """Valve i covers y in [y_min + i pitch, y_min + (i + 1) pitch) (DESIGN §3)."""
+    """Valve i covers y in [y_min + i pitch, y_min + (i + 1) pitch) (docs/protocol.md, 'Valves')."""
     y_min: float = -0.09
     pitch: float = 0.01125
     valves: int = 16

@@ -8,8 +8,8 @@ using namespace sorter::exchange;
 using Catch::Matchers::Contains;
 
 namespace {
-// DESIGN §6, verbatim.
-const char* design_example =
+// docs/protocol.md, 'Frame files', verbatim.
+const char* documented_example =
     "frame 42\n"
     "time 0.210000000\n"
     "count 3\n"
@@ -36,8 +36,8 @@ TEST_CASE("frame file names follow frame_%08d.txt", "[frame]") {
   CHECK(frame_file_name(123456789) == "frame_123456789.txt");
 }
 
-TEST_CASE("the design's example frame parses to its values", "[frame]") {
-  const Frame f = parse_frame(design_example, "example");
+TEST_CASE("the documented example frame parses to its values", "[frame]") {
+  const Frame f = parse_frame(documented_example, "example");
   CHECK(f.index == 42);
   CHECK(f.time == 0.21);
   CHECK_FALSE(f.has_extents);
@@ -49,12 +49,12 @@ TEST_CASE("the design's example frame parses to its values", "[frame]") {
   CHECK(f.detections[2].color == 0);
 }
 
-TEST_CASE("formatting writes the design's example byte for byte", "[frame]") {
+TEST_CASE("formatting writes the documented example byte for byte", "[frame]") {
   Frame f;
   f.index = 42;
   f.time = 0.21;
   f.detections = {{-0.081234, 0.010123, 1}, {-0.0423, -0.0551, 0}, {-0.005012, 0.07, 0}};
-  CHECK(format_frame(f) == design_example);
+  CHECK(format_frame(f) == documented_example);
 }
 
 TEST_CASE("frames with extents round-trip and empty frames are normal", "[frame]") {

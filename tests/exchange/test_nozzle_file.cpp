@@ -8,8 +8,8 @@ using namespace sorter::exchange;
 using Catch::Matchers::Contains;
 
 namespace {
-// DESIGN §6, verbatim.
-const char* design_example =
+// docs/protocol.md, 'Nozzle command files', verbatim.
+const char* documented_example =
     "frame 42\n"
     "count 2\n"
     "5 0.3125000 0.3175000\n"
@@ -31,14 +31,14 @@ TEST_CASE("nozzle file names follow nozzles_%08d.txt", "[nozzles]") {
   CHECK(nozzle_file_name(42) == "nozzles_00000042.txt");
 }
 
-TEST_CASE("the design's example command file parses and formats exactly", "[nozzles]") {
-  const NozzleCommands c = parse_nozzle_commands(design_example, "example");
+TEST_CASE("the documented example command file parses and formats exactly", "[nozzles]") {
+  const NozzleCommands c = parse_nozzle_commands(documented_example, "example");
   CHECK(c.frame == 42);
   REQUIRE(c.commands.size() == 2);
   CHECK(c.commands[0].valve == 5);
   CHECK(c.commands[0].t_open == 0.3125);
   CHECK(c.commands[1].t_close == 0.3175);
-  CHECK(format_nozzle_commands(c) == design_example);
+  CHECK(format_nozzle_commands(c) == documented_example);
   CHECK(parse_nozzle_commands("frame 0\ncount 0\n", "x").commands.empty());
 }
 

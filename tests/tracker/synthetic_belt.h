@@ -62,7 +62,7 @@ double mean_end_speed(const BeltScene& scene);
 struct BoxStatistics {
   double median = 0.0, q1 = 0.0, q3 = 0.0, iqr = 0.0, whisker_low = 0.0, whisker_high = 0.0;
 };
-/// Box-plot statistics as in DESIGN §7 (whiskers to the last point within 1.5 IQR).
+/// Box-plot statistics as in docs/evaluation.md (whiskers to the last point within 1.5 IQR).
 BoxStatistics box_statistics(std::vector<double> values);
 
 }  // namespace sorter::tracking::testing

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// End to end on the synthetic belt: tracking against the line-scan baseline (DESIGN §4, §8).
+// End to end on the synthetic belt: tracking against the line-scan baseline (docs/evaluation.md).
 #include <cmath>
 #include <iostream>
 #include <string>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// serve and replay: identical outputs on the same frames, DESIGN §6 CSVs, bad input.
+// serve and replay: identical outputs on the same frames, the CSVs of docs/protocol.md, bad input.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>

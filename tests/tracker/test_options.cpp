@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The command line: defaults as in DESIGN §2/§4/§6, every option parsed, errors named.
+// The command line: defaults of the paper's base case (docs/tracker.md, 'Options'), every option
+// parsed, errors named.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -11,7 +12,7 @@
 
 using namespace sorter::tracking;
 
-TEST_CASE("defaults follow DESIGN", "[options]") {
+TEST_CASE("defaults are the paper's base case", "[options]") {
   const DaemonOptions o = parse_command_line({"replay", "frames"});
   CHECK(o.mode == Mode::replay);
   CHECK(o.directory == "frames");
@@ -115,4 +116,5 @@ TEST_CASE("help lists every option with its default", "[options]") {
   }
   CHECK_THAT(help, Catch::Contains("[0.075]"));
   CHECK_THAT(help, Catch::Contains("[0.005]"));
+  CHECK_THAT(help, Catch::Contains("docs/protocol.md"));  // where the files are specified
 }

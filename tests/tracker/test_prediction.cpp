@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Prediction to the nozzle bar (DESIGN §4) and valve commands, by hand.
+// Prediction to the nozzle bar (docs/tracker.md, 'Prediction and valves') and valve commands, by hand.
 #include <vector>
 
 #include <catch2/catch.hpp>

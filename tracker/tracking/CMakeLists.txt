@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The tracker: one component per job (DESIGN §4, paper section 2.2), then the daemon.
+# The tracker: one component per job (docs/tracker.md, paper section 2.2), then the daemon.
 add_library(sorter_tracking STATIC
   src/kalman_filter.cpp
   src/assignment.cpp

@@ -40,7 +40,7 @@ DT = 1.0e-5
 ACCEL_X = -5.0  # fix gravity 5.0 vector -1 0 0
 RATE = 300.0    # Hz: 1/f = 333.3 steps, so frames fall between steps
 RUNS = (2000, 1500)
-WINDOW = (-0.10, 0.0, -0.09, 0.09)  # the fix's default window, DESIGN §2
+WINDOW = (-0.10, 0.0, -0.09, 0.09)  # the fix's default window (doc/fix_sorter_camera.md)
 DIAMETER = 0.004
 REJECT_TYPES = {2, 3}
 HIDDEN_ID = 10

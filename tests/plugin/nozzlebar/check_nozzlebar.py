@@ -184,7 +184,7 @@ def valve_timing(args):
 
 
 def bar_scene_inputs(args):
-    """A 16-valve bar of Gaussian round jets blowing up at x = 0.075 (DESIGN §2)."""
+    """A 16-valve bar of Gaussian round jets blowing up at x = 0.075, as in the sorter."""
     inputs = staged(args, "bar")
     field = os.path.join(inputs, "round_jet.jet")
     jet_fields.round_jet(field)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Analytic jet fields written in the agreed file format (team/JET_FIELD_FORMAT.md), for tests
+"""Analytic jet fields written in the jet field format (docs/jet-field-format.md), for tests
 and benchmarks until (and besides) the OpenFOAM export."""
 import math
 

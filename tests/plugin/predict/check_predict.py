@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scene tests of fix sorter/predict (its example: a preliminary run, then both predictors).
 
-example    each prediction against DESIGN §4 evaluated here from the belt-end crossings of the
-           ground-truth record: line scan t = t0 + 0.075 / v_pr, y = y0 with v_pr the mean
+example    each prediction against its model's formula, evaluated here from the belt-end crossings of
+           the ground-truth record: line scan t = t0 + 0.075 / v_pr, y = y0 with v_pr the mean
            belt-end speed of the preliminary run; ideal CV t = t0 + 0.075 / vx,
            y = y0 + vy 0.075 / vx; nozzle floor((y + 0.09) / 0.01125); valve from t - d/2 to
            t + d/2. Ideal CV must meet the actual bar crossing within 1e-4 s and 0.1 mm (free

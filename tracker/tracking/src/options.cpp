@@ -72,7 +72,7 @@ auto path_option(const char* name, Get get, const char* help) {
 
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
-      // Geometry and valves (DESIGN §2, §4).
+      // Geometry and valves (docs/protocol.md, 'Valves'; docs/separation.md).
       number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.x; },
                     "x where the jets' axes meet the mean flight path, behind the belt end"),
       number_option("--aim-z", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.z; },
@@ -131,9 +131,9 @@ const std::vector<OptionSpec>& option_table() {
                     "exiting tracks slower than this along x get no prediction [m/s]"),
       // Outputs and protocol.
       path_option("--predictions", [](auto& o) -> auto& { return o.predictions_path; },
-                  "CSV of predictions (DESIGN §6)"),
+                  "CSV of predictions (docs/protocol.md)"),
       path_option("--commands", [](auto& o) -> auto& { return o.commands_path; },
-                  "CSV of valve commands (DESIGN §6)"),
+                  "CSV of valve commands (docs/protocol.md)"),
       number_option("--timeout", "S", [](auto& o) -> auto& { return o.timeout; },
                     "serve: give up after waiting this long for the next frame"),
       OptionSpec{"--quiet", nullptr, [](const DaemonOptions&) { return std::string("off"); },
@@ -183,7 +183,7 @@ std::string usage_text() {
          "       sorter-tracker replay FRAMES_DIR [options]\n"
          "       sorter-tracker --help\n\n"
          "serve   answers every frame_%08d.txt the DEM publishes in EXCH_DIR with nozzles_%08d.txt\n"
-         "        (lock-step, DESIGN section 5) and exits 0 when the DEM publishes 'end'.\n"
+         "        (lock-step, docs/protocol.md) and exits 0 when the DEM publishes 'end'.\n"
          "replay  tracks the frame_*.txt files of FRAMES_DIR in frame order, offline.\n"
          "Both give identical predictions and commands on the same frames. Units: m, s.\n\n"
          "options (default in brackets):\n";

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The coupling protocol of DESIGN §5: one directory, files published under the lock rule,
+// The coupling protocol of docs/protocol.md: one directory, files published under the lock rule,
 // the DEM and the tracker advancing in lock-step, frame by frame.
 #pragma once
 

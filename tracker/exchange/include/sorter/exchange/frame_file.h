@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The camera-window frame file (DESIGN §6): what the DEM sees, what the tracker reads.
+// The camera-window frame file (docs/protocol.md, 'Frame files'): what the DEM sees, what the tracker reads.
 #pragma once
 
 #include <string>

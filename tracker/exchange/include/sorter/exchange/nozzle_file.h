@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The nozzle command file (DESIGN §6): the tracker's answer to one frame.
+// The nozzle command file (docs/protocol.md, 'Nozzle command files'): the tracker's answer to one frame.
 #pragma once
 
 #include <string>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The two ways to run the tracker: `serve` (lock-step with the DEM, DESIGN §5) and `replay`
-// (offline over recorded frames). Both feed the same Tracker frame by frame and write the
-// DESIGN §6 CSVs, so they give identical outputs on the same frames.
+// The two ways to run the tracker: `serve` (lock-step with the DEM) and `replay` (offline over
+// recorded frames). Both feed the same Tracker frame by frame and write the same CSVs, so they
+// give identical outputs on the same frames. Files and protocol: docs/protocol.md.
 #pragma once
 
 #include <fstream>

@@ -26,7 +26,7 @@ struct TrackerParameters {
   double min_exit_speed = 0.05;  ///< slower exiting tracks get no prediction [m/s]
 };
 
-/// One row of the predictions CSV (DESIGN §6).
+/// One row of the predictions CSV (docs/protocol.md).
 struct Prediction {
   long track = 0;
   int color = 0;
