@@ -18,7 +18,7 @@ function(sorter_add_catch_test name)
   catch_discover_tests(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
-foreach(area exchange tracker plugin openfoam cases scripts)
+foreach(area exchange tracker plugin openfoam cases scripts docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
