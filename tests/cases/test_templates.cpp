@@ -247,8 +247,8 @@ TEST_CASE("templates match Table 1 and the batch definition", "[cases][templates
     CHECK(blue_weight == Approx(0.8).epsilon(1e-4));
     const double mean_mass = weight_sum / inverse_mean;
     CHECK(mean_mass == Approx(table.mass).epsilon(0.02));
-    // The paper's particle counts: 50 g of peppercorns ~ 1840, 200 g of maize ~ 763,
-    // of coffee ~ 2186 (section 4.5 and DESIGN.md).
+    // Particle counts: 200 g of maize ~ 763, of coffee ~ 2186 (Pieper et al. 2018, section
+    // 4.5); 50 g of peppercorns ~ 1840 (the paper gives none; the base case inserts 1838).
     const double batch = material == "peppercorns" ? 0.05 : 0.2;
     const double expected = material == "peppercorns" ? 1840 : material == "maize" ? 763 : 2186;
     CHECK(batch / mean_mass == Approx(expected).epsilon(0.02));
