@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scoring against values worked out by hand (scripts/sorter_eval)."""
 import csv
+import json
 import os
 import subprocess
 import sys
@@ -364,3 +365,62 @@ class WindowMotion(unittest.TestCase):
         r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", missing], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("none.csv: cannot open", r.stderr)
+
+
+class StudyTable(unittest.TestCase):
+    """`evaluate table` on a results folder laid out as run-study leaves it: a flight stage of
+    tracking (its replay's options from an @FILE), a failed line-scan run, the seed's ground
+    truth and its fork; values worked out by hand."""
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.results = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_folder(self, name, record, files=None):
+        folder = os.path.join(self.results, name, "1")
+        os.makedirs(os.path.join(folder, "accuracy"), exist_ok=True)
+        with open(os.path.join(folder, "run.json"), "w") as f:
+            json.dump(record, f)
+        for file_name, text in (files or {}).items():
+            write(folder, file_name, text)
+        return folder
+
+    def test_rows_against_hand_values(self):
+        fork = self.run_folder("base-fork", dict(status="finished", cpu_time_s=40.0))
+        deviations = "model,id,time_ms,y_mm\n" + "".join(f"tracking,{i},{i}.0,{10 * i}.0\nline scan,{i},{2 * i}.0,0.5\n"
+                                                         for i in range(1, 6))
+        truth = self.run_folder("base", dict(status="finished", cpu_time_s=100.0,
+                                             variables=dict(fork="read", fork_file=os.path.join(fork, "fork.restart"))),
+                                {"accuracy/deviations.csv": deviations})
+        args = write(self.results, "tracker.args", "# the jets' plane\n--bar-x 0.075  # at the bar\n--aim-z -0.02\n")
+        replay = (f"/opt/sorter-tracker replay {truth}/frames @{args} --duration 0.005 --neighbor-radius 0 "
+                  f"--predictions {self.results}/p.csv --commands {self.results}/c.csv")
+        self.run_folder("base-tracking", dict(status="finished", cpu_time_s=10.0, belt_stage=truth,
+                                              tracker=dict(command=replay, cpu_time_s=0.5)),
+                        {"separation.csv": SEPARATION})
+        self.run_folder("base-linescan", dict(status="failed", cpu_time_s=3.0))
+        out = os.path.join(self.results, "docs", "table2.csv")
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "table", self.results, "--cases", "base",
+                            "--seeds", "1", "--out", out], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("2 runs, 1 finished, 1 missing scores", r.stdout)
+        with open(out) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(list(rows[0])[:10], ["case", "model", "seed", "red_total", "red_ejected_pct", "blue_total",
+                                              "blue_ejected_pct", "time_iqr_ms", "y_iqr_mm", "cpu_s"])
+        tracking, linescan = rows
+        # SEPARATION: red 1 reject, 2 accept (7 lost: not caught); blue 3 reject, 4 and 5 accept.
+        # Deviations 1..5 ms and 10..50 mm: quartiles 2 and 4 ms, 20 and 40 mm. CPU: the flight
+        # 10 s and its replay 0.5 s; shared: the ground truth 100 s and its fork 40 s.
+        self.assertEqual({k: tracking[k] for k in ("case", "model", "seed", "red_total", "red_ejected_pct",
+                                                   "blue_total", "blue_ejected_pct", "time_iqr_ms", "y_iqr_mm",
+                                                   "cpu_s", "shared_cpu_s", "stage", "status")},
+                         dict(case="base", model="tracking", seed="1", red_total="2", red_ejected_pct="50.00",
+                              blue_total="3", blue_ejected_pct="33.33", time_iqr_ms="2.0000", y_iqr_mm="20.0000",
+                              cpu_s="10.5", shared_cpu_s="140.0", stage="staged", status="finished"))
+        self.assertEqual(tracking["tracker"], "replay --bar-x 0.075 --aim-z -0.02 --duration 0.005 --neighbor-radius 0")
+        # The failed run is listed, without scores; its prediction spread is the ground truth's.
+        self.assertEqual((linescan["status"], linescan["red_ejected_pct"], linescan["cpu_s"], linescan["time_iqr_ms"]),
+                         ("failed", "", "", "4.0000"))
