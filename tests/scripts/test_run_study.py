@@ -93,6 +93,14 @@ class RunStudy(unittest.TestCase):
         r = run("base", "--np", "0", "--dry-run")
         self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
 
+    def test_more_ranks_than_cores_are_warned_of(self):
+        cores = os.cpu_count()
+        r = run("base", "--jobs", str(cores), "--np", "2", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(f"{cores} chains x 2 ranks on {cores} cores", r.stderr)
+        r = run("base", "--jobs", str(cores), "--dry-run", "--results", "/r")
+        self.assertNotIn("warning", r.stderr)
+
     def test_reduced_study_is_every_variation_at_the_demo_size(self):
         r = run("--reduced", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertEqual(r.returncode, 0, r.stderr)
