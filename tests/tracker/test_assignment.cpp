@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -204,8 +207,8 @@ TEST_CASE("sparse row assignment matches the dense solver and refuses infeasible
     REQUIRE(expected.size == rows);
     REQUIRE(cost == Approx(expected.cost).margin(1e-9));
   }
-  SparseRows two_rows_one_column{2, 1, {0, 1, 2}, {0, 0}, {1.0, 2.0}};
-  CHECK_THROWS_WITH(sparse.solve(two_rows_one_column), Catch::Contains("cannot be assigned"));
+  SparseRows two_rows_sharing_one_column{2, 2, {0, 1, 2}, {0, 0}, {1.0, 2.0}};
+  CHECK_THROWS_WITH(sparse.solve(two_rows_sharing_one_column), Catch::Contains("row 1 cannot be assigned"));
 }
 
 namespace {
@@ -304,4 +307,159 @@ TEST_CASE("assignment matches an independent Hungarian method on medium random i
     ++instances;
   }
   CHECK(instances == 400);
+}
+
+namespace {
+
+using sorter::tracking::SparseRows;
+
+// Every way of giving each row one of its listed entries, no column twice: the cheapest total,
+// or +infinity when no such way exists.
+void enumerate_sparse(const SparseRows& p, int row, std::vector<bool>& used, double cost, double& best) {
+  if (row == p.rows) {
+    best = std::min(best, cost);
+    return;
+  }
+  for (int k = p.row_start[row]; k < p.row_start[row + 1]; ++k) {
+    const int j = p.column[k];
+    if (used[j]) continue;
+    used[j] = true;
+    enumerate_sparse(p, row + 1, used, cost + p.cost[k], best);
+    used[j] = false;
+  }
+}
+
+double sparse_brute_force(const SparseRows& p) {
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<bool> used(p.cols, false);
+  enumerate_sparse(p, 0, used, 0.0, best);
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("sparse row assignment equals brute force and refuses a column listed twice", "[assignment]") {
+  using sorter::tracking::SparseRowAssignmentSolver;
+  std::mt19937_64 rng(2020);
+  std::uniform_real_distribution<double> real(-3.0, 5.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SparseRowAssignmentSolver sparse;  // one solver throughout: a refusal must not spoil the next call
+  int with_duplicates = 0, infeasible = 0, solved = 0;
+  for (int repeat = 0; repeat < 2000; ++repeat) {
+    const int rows = static_cast<int>(rng() % 7), cols = static_cast<int>(rng() % 7);
+    const double density = unit(rng), duplicate_rate = repeat % 2 == 0 ? 0.0 : 0.3 * unit(rng);
+    SparseRows p{rows, cols, {0}, {}, {}};
+    int first_duplicate_row = -1, first_duplicate_column = -1;
+    for (int i = 0; i < rows; ++i) {
+      std::vector<int> listed;
+      for (int j = 0; j < cols; ++j) {
+        if (unit(rng) < density) listed.push_back(j);
+        if (unit(rng) < duplicate_rate) listed.push_back(j);
+      }
+      std::shuffle(listed.begin(), listed.end(), rng);
+      for (std::size_t k = 0; k < listed.size(); ++k) {
+        if (first_duplicate_row < 0 && std::count(listed.begin(), listed.begin() + static_cast<std::ptrdiff_t>(k), listed[k]) > 0) {
+          first_duplicate_row = i;
+          first_duplicate_column = listed[k];
+        }
+        p.column.push_back(listed[k]);
+        p.cost.push_back(real(rng));
+      }
+      p.row_start.push_back(static_cast<int>(p.column.size()));
+    }
+    INFO("repeat " << repeat << ": " << rows << " x " << cols);
+    if (first_duplicate_row >= 0) {
+      ++with_duplicates;
+      const std::string named =
+          "row " + std::to_string(first_duplicate_row) + ", column " + std::to_string(first_duplicate_column);
+      REQUIRE_THROWS_AS(sparse.solve(p), std::invalid_argument);
+      REQUIRE_THROWS_WITH(sparse.solve(p), Catch::Contains(named + ": listed twice"));
+      // What the caller should have passed: the cheapest copy of each pair.
+      SparseRows merged{rows, cols, {0}, {}, {}};
+      for (int i = 0; i < rows; ++i) {
+        const std::size_t row_begin = merged.column.size();
+        for (int k = p.row_start[i]; k < p.row_start[i + 1]; ++k) {
+          const auto end = merged.column.end();
+          const auto found = std::find(merged.column.begin() + static_cast<std::ptrdiff_t>(row_begin), end, p.column[k]);
+          if (found == end) {
+            merged.column.push_back(p.column[k]);
+            merged.cost.push_back(p.cost[k]);
+          } else {
+            double& kept = merged.cost[static_cast<std::size_t>(found - merged.column.begin())];
+            kept = std::min(kept, p.cost[k]);
+          }
+        }
+        merged.row_start.push_back(static_cast<int>(merged.column.size()));
+      }
+      p = merged;
+    }
+    const double optimum = sparse_brute_force(p);
+    if (optimum == std::numeric_limits<double>::infinity()) {
+      ++infeasible;
+      REQUIRE_THROWS_AS(sparse.solve(p), std::runtime_error);
+      REQUIRE_THROWS_WITH(sparse.solve(p), Catch::Contains("be assigned"));
+      continue;
+    }
+    ++solved;
+    const std::vector<int>& column_of_row = sparse.solve(p);
+    REQUIRE(column_of_row.size() == static_cast<std::size_t>(rows));
+    std::vector<bool> used(cols, false);
+    double cost = 0.0;
+    for (int i = 0; i < rows; ++i) {
+      const int j = column_of_row[i];
+      REQUIRE(j >= 0);
+      REQUIRE(j < cols);
+      REQUIRE_FALSE(used[j]);
+      used[j] = true;
+      const auto row_begin = p.column.begin() + p.row_start[i], row_end = p.column.begin() + p.row_start[i + 1];
+      const auto edge = std::find(row_begin, row_end, j);
+      REQUIRE(edge != row_end);  // only listed pairs
+      cost += p.cost[static_cast<std::size_t>(edge - p.column.begin())];
+    }
+    REQUIRE(cost == Approx(optimum).margin(1e-9));
+  }
+  // Every branch was exercised often.
+  CHECK(with_duplicates > 300);
+  CHECK(infeasible > 300);
+  CHECK(solved > 300);
+}
+
+TEST_CASE("sparse row assignment refuses malformed problems with a message that says where", "[assignment]") {
+  using sorter::tracking::SparseRowAssignmentSolver;
+  SparseRowAssignmentSolver sparse;
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const auto refused = [&](const SparseRows& p, const std::string& message) {
+    CHECK_THROWS_AS(sparse.solve(p), std::invalid_argument);
+    CHECK_THROWS_WITH(sparse.solve(p), Catch::Contains(message));
+  };
+  refused({-1, 2, {0}, {}, {}}, "negative size (-1 rows, 2 columns)");
+  refused({2, -3, {0, 0, 0}, {}, {}}, "negative size (2 rows, -3 columns)");
+  refused({2, 2, {0, 1}, {0}, {1.0}}, "row_start has 2 offsets, expected rows + 1 = 3");
+  refused({1, 2, {1, 1}, {0}, {1.0}}, "row_start[0] is 1, expected 0");
+  refused({1, 2, {0, 2}, {0, 1}, {1.0}}, "2 columns and 1 costs, expected row_start.back() = 2");
+  // A decreasing offset would make a row read outside the arrays.
+  refused({2, 2, {0, 2, 1}, {0}, {1.0}}, "row_start decreases at row 1 (2 then 1)");
+  refused({2, 2, {0, 1, 2}, {0, 2}, {1.0, 1.0}}, "row 1, column 2: column outside [0, 2)");
+  refused({2, 2, {0, 1, 2}, {-1, 0}, {1.0, 1.0}}, "row 0, column -1: column outside [0, 2)");
+  refused({2, 2, {0, 1, 2}, {0, 1}, {1.0, nan}}, "row 1, column 1: cost nan");
+  refused({2, 2, {0, 1, 2}, {0, 1}, {inf, 1.0}}, "row 0, column 0: cost inf");
+  refused({2, 2, {0, 1, 2}, {0, 1}, {1.0, -inf}}, "row 1, column 1: cost -inf");
+  refused({2, 2, {0, 1, 2}, {0, 1}, {1e200, 1.0}}, "row 0, column 0: cost 1e+200 (expected finite, of magnitude <= 1e150)");
+  refused({2, 3, {0, 1, 4}, {0, 2, 1, 2}, {1.0, 1.0, 2.0, 3.0}}, "row 1, column 2: listed twice (entries 1 and 3)");
+
+  // Well formed but without an assignment of every row: refused as unsolvable.
+  const auto unsolvable = [&](const SparseRows& p, const std::string& message) {
+    CHECK_THROWS_AS(sparse.solve(p), std::runtime_error);
+    CHECK_THROWS_WITH(sparse.solve(p), Catch::Contains(message));
+  };
+  unsolvable({3, 2, {0, 2, 4, 6}, {0, 1, 0, 1, 0, 1}, {1, 2, 3, 4, 5, 6}},
+             "more rows (3) than columns (2), so not every row can be assigned");
+  unsolvable({2, 3, {0, 2, 2}, {0, 1}, {1.0, 2.0}}, "row 1 cannot be assigned");  // an empty row
+  unsolvable({3, 3, {0, 2, 3, 4}, {0, 2, 0, 0}, {1.0, 2.0, 3.0, 4.0}}, "row 2 cannot be assigned");
+
+  // Empty problems are solved.
+  CHECK(sparse.solve({0, 0, {0}, {}, {}}).empty());
+  CHECK(sparse.solve({0, 3, {0}, {}, {}}).empty());
+  // Negative costs: the optimum, not each row's cheapest column.
+  CHECK(sparse.solve({2, 2, {0, 2, 3}, {0, 1, 0}, {-5.0, -1.0, -4.0}}) == std::vector<int>{1, 0});
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -297,16 +298,61 @@ const Assignment& AssignmentSolver::solve(const CostView& costs) {
 
 namespace sorter::tracking {
 
+namespace {
+
+// Refuses what SparseRows' comment does not accept, naming the offending row and column.
+// `entry_of_column` is scratch space of p.cols entries.
+void check_sparse_rows(const SparseRows& p, std::vector<int>& entry_of_column) {
+  const auto refuse = [](const std::string& what) { throw std::invalid_argument("sparse assignment: " + what); };
+  if (p.rows < 0 || p.cols < 0) {
+    refuse("negative size (" + std::to_string(p.rows) + " rows, " + std::to_string(p.cols) + " columns)");
+  }
+  if (p.row_start.size() != static_cast<std::size_t>(p.rows) + 1) {
+    refuse("row_start has " + std::to_string(p.row_start.size()) + " offsets, expected rows + 1 = " +
+           std::to_string(static_cast<long long>(p.rows) + 1));
+  }
+  if (p.row_start.front() != 0) refuse("row_start[0] is " + std::to_string(p.row_start.front()) + ", expected 0");
+  if (p.column.size() != static_cast<std::size_t>(p.row_start.back()) || p.cost.size() != p.column.size()) {
+    refuse(std::to_string(p.column.size()) + " columns and " + std::to_string(p.cost.size()) +
+           " costs, expected row_start.back() = " + std::to_string(p.row_start.back()) + " of each");
+  }
+  // Before any row is read: with these, every row lies inside the arrays.
+  for (int i = 0; i < p.rows; ++i) {
+    if (p.row_start[i + 1] < p.row_start[i]) {
+      refuse("row_start decreases at row " + std::to_string(i) + " (" + std::to_string(p.row_start[i]) + " then " +
+             std::to_string(p.row_start[i + 1]) + ")");
+    }
+  }
+  // entry_of_column[j]: the last entry that listed column j; it is the current row's when it
+  // is >= row_start[i], so one pass finds duplicates without clearing between rows.
+  entry_of_column.assign(p.cols, -1);
+  for (int i = 0; i < p.rows; ++i) {
+    for (int k = p.row_start[i]; k < p.row_start[i + 1]; ++k) {
+      const int j = p.column[k];
+      const auto where = [&] { return "row " + std::to_string(i) + ", column " + std::to_string(j); };
+      if (j < 0 || j >= p.cols) refuse(where() + ": column outside [0, " + std::to_string(p.cols) + ")");
+      if (!(std::fabs(p.cost[k]) <= largest_cost)) {
+        char cost[32];
+        std::snprintf(cost, sizeof cost, "%g", p.cost[k]);  // std::to_string spells 1e200 with 200 digits
+        refuse(where() + ": cost " + cost + " (expected finite, of magnitude <= 1e150)");
+      }
+      if (entry_of_column[j] >= p.row_start[i]) {
+        refuse(where() + ": listed twice (entries " + std::to_string(entry_of_column[j]) + " and " +
+               std::to_string(k) + ")");
+      }
+      entry_of_column[j] = k;
+    }
+  }
+  if (p.rows > p.cols) {
+    throw std::runtime_error("sparse assignment: more rows (" + std::to_string(p.rows) + ") than columns (" +
+                             std::to_string(p.cols) + "), so not every row can be assigned");
+  }
+}
+
+}  // namespace
+
 const std::vector<int>& SparseRowAssignmentSolver::solve(const SparseRows& p) {
-  if (p.rows < 0 || p.cols < 0 || p.row_start.size() != static_cast<std::size_t>(p.rows) + 1 ||
-      p.row_start.front() != 0 || p.column.size() != static_cast<std::size_t>(p.row_start.back()) ||
-      p.cost.size() != p.column.size()) {
-    throw std::invalid_argument("sparse assignment: malformed problem");
-  }
-  for (std::size_t k = 0; k < p.column.size(); ++k) {
-    if (p.column[k] < 0 || p.column[k] >= p.cols) throw std::invalid_argument("sparse assignment: column out of range");
-    if (!(std::fabs(p.cost[k]) <= largest_cost)) throw std::invalid_argument("sparse assignment: cost not finite");
-  }
+  check_sparse_rows(p, entry_of_column_);
   column_of_row_.assign(p.rows, -1);
   row_of_column_.assign(p.cols, -1);
   price_.assign(p.cols, 0.0);

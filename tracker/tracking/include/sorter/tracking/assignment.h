@@ -77,11 +77,17 @@ private:
 };
 
 /// A sparse problem in which every row must be assigned: row i may take the columns
-/// `column[k]` at `cost[k]` for k in [row_start[i], row_start[i+1]); costs are finite and may
-/// be negative. Solved with Jonker-Volgenant shortest augmenting paths, one row at a time,
-/// Dijkstra over a binary heap: each search stays near its row, so a crowded frame costs
-/// about the number of edges, not n^3. Used by the association for large clusters, where
-/// every track has its own "miss" column and a full row assignment always exists.
+/// `column[k]` at `cost[k]` for k in [row_start[i], row_start[i+1]). Solved with
+/// Jonker-Volgenant shortest augmenting paths, one row at a time, Dijkstra over a binary heap:
+/// each search stays near its row, so a crowded frame costs about the number of edges, not
+/// n^3. Used by the association for large clusters, where every track has its own "miss"
+/// column and a full row assignment always exists.
+///
+/// Accepted: rows, cols >= 0; row_start of rows + 1 non-decreasing offsets from 0 to
+/// column.size() == cost.size(); columns in [0, cols); costs finite, |cost| <= 1e150, may be
+/// negative; a row may be empty. A row may list a column only once: the solver knows a row's
+/// edge by its column, and the association never lists a pair twice, so a duplicate is a bug
+/// upstream and is refused rather than merged.
 struct SparseRows {
   int rows = 0;
   int cols = 0;
@@ -92,13 +98,14 @@ struct SparseRows {
 
 class SparseRowAssignmentSolver {
 public:
-  /// Returns the column of every row, minimising the total cost. Throws std::invalid_argument
-  /// on a malformed problem or a non-finite cost, and std::runtime_error if some row cannot
-  /// be assigned.
+  /// Returns the column of every row, minimising the total cost. Throws std::invalid_argument,
+  /// naming the row and column, on anything SparseRows does not accept, and std::runtime_error
+  /// if the rows cannot all be assigned (more rows than columns, an empty row, too few
+  /// columns shared between some rows).
   const std::vector<int>& solve(const SparseRows& problem);
 
 private:
-  std::vector<int> column_of_row_, row_of_column_, predecessor_, touched_, settled_;
+  std::vector<int> column_of_row_, row_of_column_, predecessor_, touched_, settled_, entry_of_column_;
   std::vector<double> price_, distance_;
   std::vector<char> reached_, done_;
   std::vector<std::pair<double, int>> heap_;
