@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // sorter-liggghts: Debian's LIGGGHTS with the sorter's fix styles. It takes liggghts' options
-// (-in, -var, -log, -echo, -screen, ...) and runs the input script the same way; only -h differs
-// in listing our styles among the native fix styles.
+// (-in, -var, -log, -echo, -screen, ...) and runs the input script the same way, except that -h
+// lists our styles among the native fix styles and `-screen none` sends the screen output to the
+// null device (see screen_none_to_null_device).
 //
 // Registration. LIGGGHTS fills its fix style table (the private Modify::fix_map) in Modify's
 // constructor, and `clear` replaces Modify by a new one. Both happen in LAMMPS::post_create's
@@ -61,6 +62,20 @@ struct HelpAccess {
 template struct HelpAccess<&LAMMPS::help>;
 
 bool is_help_option(const char *arg) { return std::strcmp(arg, "-h") == 0 || std::strcmp(arg, "-help") == 0; }
+bool is_screen_option(const char *arg) { return std::strcmp(arg, "-screen") == 0 || std::strcmp(arg, "-sc") == 0; }
+bool is_partition_option(const char *arg) { return std::strcmp(arg, "-partition") == 0 || std::strcmp(arg, "-p") == 0; }
+
+// LIGGGHTS 3.8 writes to its screen in places without checking that it has one: after
+// `-screen none` (screen = NULL) fix insert/pack dies with SIGSEGV in Region::reset_random, which
+// prints an INFO line to it. The null device discards the screen output just as well. Not with
+// -partition: there LIGGGHTS opens one screen file per partition, named by appending its number.
+void screen_none_to_null_device(std::vector<char *> &args) {
+  static char null_device[] = "/dev/null";
+  for (const char *arg : args)
+    if (is_partition_option(arg)) return;
+  for (std::size_t i = 1; i + 1 < args.size(); ++i)
+    if (is_screen_option(args[i]) && std::strcmp(args[i + 1], "none") == 0) args[i + 1] = null_device;
+}
 
 int world_rank() {
   int rank = 0;
@@ -140,6 +155,7 @@ int main(int argc, char **argv) {
     if (i > 0 && is_help_option(argv[i])) help = true;
     else args.push_back(argv[i]);
   }
+  screen_none_to_null_device(args);
   args.push_back(nullptr);
 
   auto *lmp = new LAMMPS(static_cast<int>(args.size()) - 1, args.data(), MPI_COMM_WORLD);

@@ -2,11 +2,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Tests of the sorter-liggghts launcher against Debian's liggghts.
 
-help      `sorter-liggghts -h` is `liggghts -h` with our fix styles added to the fix style list
-          (and nothing else changed), with the same exit status
-options   -in, -var, -echo, -log and -screen act as in liggghts: same log and screen files
-clear     a sorter style works again after `clear` (two passes through one script)
-version   with a libliggghts of another version the launcher stops with one clear message"""
+help         `sorter-liggghts -h` is `liggghts -h` with our fix styles added to the fix style list
+             (and nothing else changed), with the same exit status
+options      -in, -var, -echo, -log and -screen act as in liggghts: same log and screen files
+clear        a sorter style works again after `clear` (two passes through one script)
+screen_none  `-screen none` and `-sc none` run fix insert/pack to the end, on one and two ranks, with
+             nothing on the terminal and the whole log written (LIGGGHTS 3.8 alone crashes)
+version      with a libliggghts of another version the launcher stops with one clear message"""
 import glob
 import os
 import re
@@ -99,6 +101,24 @@ def test_clear(args):
     print("clear: sorter/crossings recorded the same crossing before and after clear")
 
 
+def test_screen_none(args):
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    mpi = [args.mpiexec, "-np", "2"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    for name, prefix, option in (("np1", [], "-screen"), ("np1_sc", [], "-sc"), ("np2", mpi, "-screen")):
+        work = fresh_dir(args, "screen_none_" + name)
+        shutil.copy(os.path.join(HERE, "in.insert_pack"), work)
+        command = prefix + [args.launcher, "-in", "in.insert_pack", option, "none", "-log", "log.liggghts"]
+        result = run(command, work, env=env)
+        sr.check(result.returncode == 0, "%s exited with %d:\n%s" % (" ".join(command), result.returncode, result.stdout))
+        sr.check(result.stdout == "", "%s wrote to the terminal: %r" % (" ".join(command), result.stdout))
+        with open(os.path.join(work, "log.liggghts")) as f:
+            log = f.read()
+        sr.check("Loop time of" in log and log.endswith("\nend of input\n"),
+                 "%s: the log is incomplete:\n%s" % (" ".join(command), log[-2000:]))
+        print("%s: exit status 0, silent, the log complete" % " ".join(command[len(prefix):]))
+
+
 def test_version(args):
     work = fresh_dir(args, "version")
     library = os.path.realpath(args.library)
@@ -119,9 +139,11 @@ def main():
     parser = sr.arguments(__doc__)
     parser.add_argument("--liggghts", default="/usr/bin/liggghts", help="Debian's liggghts, for comparison")
     parser.add_argument("--library", help="the libliggghts the launcher was linked with")
-    parser.add_argument("--test", choices=("help", "options", "clear", "version"), required=True)
+    tests = {"help": test_help, "options": test_options, "clear": test_clear, "screen_none": test_screen_none,
+             "version": test_version}
+    parser.add_argument("--test", choices=sorted(tests), required=True)
     args = parser.parse_args()
-    {"help": test_help, "options": test_options, "clear": test_clear, "version": test_version}[args.test](args)
+    tests[args.test](args)
     print("PASS")
 
 
