@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // sorter-liggghts: Debian's LIGGGHTS with the sorter's fix styles. It takes liggghts' options
 // (-in, -var, -log, -echo, -screen, ...) and runs the input script the same way, except that -h
-// lists our styles among the native fix styles and `-screen none` sends the screen output to the
-// null device (see screen_none_to_null_device).
+// lists our styles among the native fix styles, --help prints the same and exits with 0, and
+// `-screen none` sends the screen output to the null device (see screen_none_to_null_device).
 //
 // Registration. LIGGGHTS fills its fix style table (the private Modify::fix_map) in Modify's
 // constructor, and `clear` replaces Modify by a new one. Both happen in LAMMPS::post_create's
@@ -148,14 +148,23 @@ int main(int argc, char **argv) {
   }
 
   // -h makes LIGGGHTS print its help and exit inside the constructor, before our styles are
-  // registered: take it out and print the help here.
-  std::vector<char *> args;
-  bool help = false;
-  for (int i = 0; i < argc; ++i) {
-    if (i > 0 && is_help_option(argv[i])) help = true;
-    else args.push_back(argv[i]);
+  // registered: take it out and print the help here. -h and -help end as in liggghts (exit status
+  // 1, log.liggghts written); --help, which liggghts rejects, as the project's scripts: status 0,
+  // no log file (and it decides when both are given).
+  enum class Help { none, liggghts, project } help = Help::none;
+  std::vector<char *> args{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0) {
+      help = Help::project;
+    } else if (is_help_option(argv[i])) {
+      if (help == Help::none) help = Help::liggghts;
+    } else {
+      args.push_back(argv[i]);
+    }
   }
   screen_none_to_null_device(args);
+  static char log_option[] = "-log", no_log[] = "none";
+  if (help == Help::project) args.insert(args.end(), {log_option, no_log});
   args.push_back(nullptr);
 
   auto *lmp = new LAMMPS(static_cast<int>(args.size()) - 1, args.data(), MPI_COMM_WORLD);
@@ -167,9 +176,12 @@ int main(int argc, char **argv) {
                                 "the sorter fix styles are gone after a `clear` command\n");
   }
 
-  if (help) {
+  if (help != Help::none) {
     print_help(*lmp);
-    lmp->error->done();  // as liggghts -h: closes the log, finalizes MPI, exits
+    if (help == Help::liggghts) lmp->error->done();  // as liggghts -h: closes the log, finalizes MPI, exits with 1
+    delete lmp;
+    MPI_Finalize();
+    return 0;
   }
 
   lmp->input->file();

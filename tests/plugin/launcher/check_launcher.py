@@ -3,7 +3,8 @@
 """Tests of the sorter-liggghts launcher against Debian's liggghts.
 
 help         `sorter-liggghts -h` is `liggghts -h` with our fix styles added to the fix style list
-             (and nothing else changed), with the same exit status
+             (and nothing else changed), with the same exit status; `--help` prints the same, exits
+             with 0 and writes no file
 options      -in, -var, -echo, -log and -screen act as in liggghts: same log and screen files
 clear        a sorter style works again after `clear` (two passes through one script)
 screen_none  `-screen none` and `-sc none` run fix insert/pack to the end, on one and two ranks, with
@@ -66,6 +67,12 @@ def test_help(args):
     sr.check(outside(ours.stdout) == outside(native.stdout), "-h differs from liggghts -h outside the fix styles")
     print("-h: %d native fix styles and %s, exit status %d as liggghts" %
           (len(native_names), ", ".join(styles), ours.returncode))
+    quiet = fresh_dir(args, "help_long")
+    long_help = run([args.launcher, "--help"], quiet)
+    sr.check(long_help.returncode == 0, "--help exited with %d" % long_help.returncode)
+    sr.check(long_help.stdout == ours.stdout, "--help prints other than -h:\n%s" % long_help.stdout)
+    sr.check(os.listdir(quiet) == [], "--help wrote %s" % os.listdir(quiet))
+    print("--help: the text of -h, exit status 0, no file written")
 
 
 def test_options(args):
