@@ -32,6 +32,25 @@ def deviation_spreads(path, model):
     return scoring.box_stats(times).iqr, scoring.box_stats(ys).iqr
 
 
+def own_tracking_spreads(run, record, recording, bar_x=0.075):
+    """(time IQR [ms], y IQR [mm]) of a tracking flight stage's own tracker predictions (the
+    replay that decided its valves, with whatever options it ran) against its ground truth's
+    crossings of the jets' plane, the bodies known from the recording's truth file (the case's
+    own frames: the ground truth's, or a crop of them). None for a live run (its camera keeps
+    no truth file) or where a file is missing."""
+    belt_stage = record.get("belt_stage")
+    predictions = os.path.join(run, "tracker-predictions.csv")
+    truth = os.path.join(recording, "truth.csv")
+    if not belt_stage or not all(map(os.path.exists, (predictions, truth))):
+        return None
+    at_jets = scoring.first_crossings(os.path.join(belt_stage, "crossings.csv"), bar_x, dim="jets")
+    by_body, _ = scoring.tracker_predictions(predictions, truth)
+    d = scoring.deviations(by_body, at_jets)
+    if d.time_ms.size == 0:
+        return None
+    return scoring.box_stats(d.time_ms).iqr, scoring.box_stats(d.y_mm).iqr
+
+
 def cpu_of(run_dir):
     """CPU seconds of a run-case run, or None when it has no finished record."""
     record = read_run_record(run_dir)
@@ -84,7 +103,8 @@ def tracker_options(tracker_record):
 
 def study_rows(results, cases, models, seeds):
     """The rows of every sorting run in `results` (results/<case>-<model>/<seed>) of these cases,
-    models and seeds, with the prediction spreads of the seed's ground truth (results/<case>/<seed>)."""
+    models and seeds, with the prediction spreads of the seed's ground truth (results/<case>/<seed>);
+    for a tracking flight stage, of its own replay."""
     rows = []
     for case in cases:
         for model in models:
@@ -105,8 +125,10 @@ def study_rows(results, cases, models, seeds):
                     if record.get("cpu_time_s") is not None:
                         row["cpu_s"] = round(record["cpu_time_s"] + replay, 1)
                     row["shared_cpu_s"] = shared_cpu(record)
-                row["time_iqr_ms"], row["y_iqr_mm"] = deviation_spreads(
-                    os.path.join(results, case, str(seed), "accuracy", "deviations.csv"), ACCURACY_NAMES[model])
+                recording = os.path.join(results, case, str(seed))
+                own = own_tracking_spreads(run, record, recording) if model == "tracking" else None
+                row["time_iqr_ms"], row["y_iqr_mm"] = own or deviation_spreads(
+                    os.path.join(recording, "accuracy", "deviations.csv"), ACCURACY_NAMES[model])
                 rows.append(row)
     return rows
 

@@ -12,6 +12,7 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_eval import errors  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
+from sorter_eval import study_table  # noqa: E402
 from sorter_eval import window  # noqa: E402
 from sorter_eval.tables import InputError  # noqa: E402
 
@@ -424,3 +425,22 @@ class StudyTable(unittest.TestCase):
         # The failed run is listed, without scores; its prediction spread is the ground truth's.
         self.assertEqual((linescan["status"], linescan["red_ejected_pct"], linescan["cpu_s"], linescan["time_iqr_ms"]),
                          ("failed", "", "", "4.0000"))
+
+    def test_a_tracking_flight_stage_is_scored_on_its_own_replay(self):
+        # The ground truth's crossings of the jets' plane (bar x = 0.075) for bodies 1 and 2,
+        # its camera truth and the flight stage's own tracker predictions (TRUTH, TRACKS):
+        # track 7 is body 1 (t 1.080 - 1.077 = 3 ms, y 18.5 - 18.0 = 0.5 mm), track 8 body 2
+        # (-1 ms, 0.1 mm), track 9 nobody. Quartiles of two values: 0 and 2 ms, 0.2 and 0.4 mm.
+        jets = ("id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz\n"
+                "1,1,2,1,jets,0.075,+1,1.08,0.075,0.0185,-0.02,0.9,0.1,-0.5\n"
+                "2,1,1,0,jets,0.075,+1,2.06,0.075,-0.0199,-0.02,1.4,0,-0.5\n")
+        truth = self.run_folder("base", dict(status="finished", cpu_time_s=100.0),
+                                {"crossings.csv": jets, "truth.csv": TRUTH,
+                                 "accuracy/deviations.csv": "model,id,time_ms,y_mm\ntracking,1,9.0,9.0\n"})
+        self.run_folder("base-tracking", dict(status="finished", cpu_time_s=10.0, belt_stage=truth),
+                        {"separation.csv": SEPARATION, "tracker-predictions.csv": TRACKS})
+        rows = study_table.study_rows(self.results, ["base"], ["tracking"], [1])
+        self.assertEqual(len(rows), 1)
+        self.assertAlmostEqual(rows[0]["time_iqr_ms"], 2.0, places=9)
+        self.assertAlmostEqual(rows[0]["y_iqr_mm"], 0.2, places=9)
+
