@@ -21,3 +21,6 @@ set_tests_properties(crop_frames_script PROPERTIES LABELS "unit" ENVIRONMENT "PY
 add_test(NAME help_scripts COMMAND /usr/bin/python3 -m unittest -v test_help
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(help_scripts PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME progress_script COMMAND /usr/bin/python3 -m unittest -v test_progress
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(progress_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
