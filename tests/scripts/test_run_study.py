@@ -136,6 +136,10 @@ class RunStudy(unittest.TestCase):
             self.assertIn("| base | 1 | failed: ", r.stdout)
             self.assertIn("| valve-10ms | 1 | the ground truth of base, seed 1, that this case's is cropped from, "
                           "failed |", r.stdout)
+            # A line as each chain finishes, and the report written after the first already.
+            self.assertRegex(r.stdout, r"run-study: 1 of 2 chains done \(1 failed\), 1 running; about [0-9.]+ h left")
+            self.assertIn("run-study: 2 of 2 chains done (2 failed)\n", r.stdout)
+            self.assertTrue(os.path.exists(os.path.join(results, "table2.csv")))
             with open(os.path.join(results, "valve-10ms-seed1.log")) as f:
                 log = f.read()
             self.assertIn("--model tracking", log)     # its sorting run ran
