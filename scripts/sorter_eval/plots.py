@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Figures in the style of the paper's: box plots of the deviations at the bar (outliers
-omitted, counted) and bars of the sorting shares."""
+drawn as dots and counted) and bars of the sorting shares. Each figure is written as a PNG
+and, beside it, as an SVG (vector) of the same name."""
+import os
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -10,31 +13,44 @@ import numpy as np  # noqa: E402
 from .scoring import box_stats  # noqa: E402
 
 
+def save(fig, path):
+    """PNG at `path` and an SVG beside it."""
+    fig.savefig(path, dpi=200)
+    fig.savefig(os.path.splitext(path)[0] + ".svg")
+    plt.close(fig)
+
+
 def deviation_boxplot(deviations_by_model, path, title):
-    """deviations_by_model: {label: Deviations}. Writes a two-panel PNG (time, y)."""
+    """deviations_by_model: {label: Deviations}. Writes a two-panel figure (time, y)."""
     labels = list(deviations_by_model)
-    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, attribute, unit in ((axes[0], "time_ms", "temporal deviation [ms]"), (axes[1], "y_mm", "spatial deviation y [mm]")):
         stats = []
         for label in labels:
-            s = box_stats(getattr(deviations_by_model[label], attribute))
-            stats.append({"label": f"{label}\n(n={s.n}, {s.outliers} out)", "med": s.median, "q1": s.q1, "q3": s.q3,
-                          "whislo": s.whisker_low, "whishi": s.whisker_high, "fliers": []})
-        ax.bxp(stats, showfliers=False)
+            values = np.asarray(getattr(deviations_by_model[label], attribute))
+            s = box_stats(values)
+            outside = values[(values < s.whisker_low) | (values > s.whisker_high)]
+            stats.append({"label": f"{label}\nn = {s.n}, {s.outliers} outliers", "med": s.median, "q1": s.q1,
+                          "q3": s.q3, "whislo": s.whisker_low, "whishi": s.whisker_high, "fliers": outside})
+        ax.bxp(stats, showfliers=True, flierprops=dict(marker=".", markersize=3, alpha=0.5))
+        ax.tick_params(axis="x", labelsize=8)
         ax.axhline(0.0, color="0.6", linewidth=0.8)
         ax.set_ylabel(unit)
         ax.grid(axis="y", alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path)
 
 
 def sorting_bars(levels, models, path, title, axis_label=None):
     """The paper's figures 14 to 21: correctly and falsely ejected shares per sorting model
     over the levels of one parameter. levels: [(level text, {model: [SortingQuality, one per
     seed]})]; a bar is the mean over the seeds, its error bar their standard deviation (as in
-    the paper's Fig. 11), each seed a dot. Writes a two-panel PNG."""
+    the paper's Fig. 11), each seed a dot; the title says which of these the figure holds.
+    Writes a two-panel figure."""
+    seeds = max(len(runs.get(model, [])) for _, runs in levels for model in models)
+    title += (f" (bars: mean over {seeds} seeds, error bars: sd, dots: seeds)" if seeds > 1
+              else " (one seed: each bar is one run)")
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     width = 0.8 / len(models)
     for ax, share, unit in ((axes[0], "correctly_ejected", "correctly ejected [%]"),
@@ -58,8 +74,8 @@ def sorting_bars(levels, models, path, title, axis_label=None):
         ax.set_ylabel(unit)
         ax.grid(axis="y", alpha=0.3)
     axes[0].set_ylim(0, 100)
+    axes[1].set_ylim(bottom=0, top=max(1.0, axes[1].get_ylim()[1]))  # an all-zero by-catch still reads 0 to 1 %
     fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=len(models))
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.07, 1, 1))
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path)

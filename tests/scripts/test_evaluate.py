@@ -143,7 +143,7 @@ class Scoring(unittest.TestCase):
                              capture_output=True, text=True)
         self.assertEqual(run.returncode, 0, run.stderr)
         self.assertIn("| tracking | 2 |", run.stdout)
-        for name in ("deviations.csv", "accuracy.md", "deviations.png"):
+        for name in ("deviations.csv", "accuracy.md", "deviations.png", "deviations.svg"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 0, name)
         run = subprocess.run([sys.executable, os.path.join(TOP, "scripts", "evaluate"), "sorting",
                               os.path.join(self.tmp.name, "missing.csv")], capture_output=True, text=True)

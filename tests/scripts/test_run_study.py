@@ -264,6 +264,7 @@ class RunStudy(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("(sorting-demo.png)", r.stdout)  # the base case alone: no parameter varied
             self.assertTrue(os.path.getsize(os.path.join(results, "sorting-demo.png")) > 0)
+            self.assertTrue(os.path.getsize(os.path.join(results, "sorting-demo.svg")) > 0)  # and as a vector file
             sorting_run(results, "demo-belt-0.60", 1, ["reject"])
             r = run("--reduced", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
             self.assertEqual(r.returncode, 0, r.stderr)
