@@ -2,6 +2,7 @@
 """scripts/sorter_cases/catalogue.py: which named case's fork serves a run (fork_home), which hooks a run
 switches on (hook_variables)."""
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -10,6 +11,7 @@ import unittest
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_cases.catalogue import case_settings, fork_home, ground_truth_source, hook_variables  # noqa: E402
+from sorter_cases.variables import NUMERIC, SET_BY_RUN_CASE, script_variables, variable_problem  # noqa: E402
 
 
 def home_of(case, **overrides):
@@ -121,3 +123,28 @@ class Hooks(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class RunCaseVariables(unittest.TestCase):
+    """The table of --var ranges against the scripts it guards."""
+    case_dir = os.path.join(TOP, "cases", "sorter")
+
+    def test_every_checked_variable_is_one_of_the_scripts(self):
+        known = script_variables(self.case_dir)
+        self.assertLessEqual(set(NUMERIC) | set(SET_BY_RUN_CASE), known)
+
+    def test_the_scripts_defaults_pass_their_own_checks(self):
+        known = script_variables(self.case_dir)
+        for path in ("in.sorter", "in.flight"):
+            with open(os.path.join(self.case_dir, path)) as f:
+                for name, value in re.findall(r"^variable\s+(\w+)\s+index\s+(\S+)", f.read(), re.M):
+                    if name not in SET_BY_RUN_CASE and not value.startswith(("$", '"')):
+                        self.assertIsNone(variable_problem(name, value, self.case_dir, known), f"{path}: {name}")
+
+    def test_bounds_and_whole_numbers(self):
+        known = script_variables(self.case_dir)
+        self.assertIsNone(variable_problem("valve_duration", "0.1", self.case_dir, known))
+        self.assertIn("above 0", variable_problem("valve_duration", "0", self.case_dir, known))
+        self.assertIn("whole number", variable_problem("template_ntry", "2.5", self.case_dir, known))
+        self.assertIn("expected", variable_problem("camera_noise", "inf", self.case_dir, known))
+
