@@ -48,6 +48,28 @@ if(SORTER_BUILD_PLUGIN AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/liggghts-plugin/CM
   add_subdirectory(liggghts-plugin)
 endif()
 
+# build/bin holds the project's programs by name, for the scripts (scripts/sorter_cases/programs.py)
+# and for a user's PATH: `. build/sorter-env.sh` puts build/bin and scripts/ on it.
+set(sorter_programs sorter-tracker)
+foreach(optional sorter-liggghts sorter-bench-tracker)
+  if(TARGET ${optional})
+    list(APPEND sorter_programs ${optional})
+  endif()
+endforeach()
+set(link_commands)
+foreach(program IN LISTS sorter_programs)
+  list(APPEND link_commands COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${program}>
+       ${CMAKE_BINARY_DIR}/bin/${program})
+endforeach()
+add_custom_target(sorter-programs ALL COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/bin
+                  ${link_commands} VERBATIM)
+add_dependencies(sorter-programs ${sorter_programs})
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/sorter-env.sh @ONLY CONTENT [=[
+# Written by CMake: `. @CMAKE_BINARY_DIR@/sorter-env.sh` calls the project's programs and scripts by name.
+export PATH="@CMAKE_BINARY_DIR@/bin:@CMAKE_SOURCE_DIR@/scripts:$PATH"
+export SORTER_BUILD_DIR="@CMAKE_BINARY_DIR@"
+]=])
+
 if(SORTER_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)

@@ -24,3 +24,7 @@ set_tests_properties(help_scripts PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDO
 add_test(NAME progress_script COMMAND /usr/bin/python3 -m unittest -v test_progress
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(progress_script PROPERTIES LABELS "unit" ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME programs_script COMMAND /usr/bin/python3 -m unittest -v test_programs
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(programs_script PROPERTIES LABELS "unit"
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;SORTER_TEST_BUILD_DIR=${CMAKE_BINARY_DIR}")

@@ -1,0 +1,54 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""How the scripts find the project's programs (scripts/sorter_cases/programs.py), and the build
+tree's bin/ and sorter-env.sh that make them callable by name."""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(TOP, "scripts"))
+from sorter_cases.programs import project_program  # noqa: E402
+
+
+class ProgramRule(unittest.TestCase):
+    def setUp(self):
+        self.saved = {k: os.environ.pop(k, None) for k in ("SORTER_TRACKER", "SORTER_BUILD_DIR")}
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        os.environ.update({k: v for k, v in self.saved.items() if v is not None})
+        self.tmp.cleanup()
+
+    def test_variable_then_build_tree_then_path(self):
+        build = self.tmp.name
+        os.environ["SORTER_BUILD_DIR"] = build
+        self.assertEqual(project_program("sorter-tracker"), "sorter-tracker")  # nothing built: the PATH's
+        os.makedirs(os.path.join(build, "bin"))
+        built = os.path.join(build, "bin", "sorter-tracker")
+        with open(built, "w") as f:
+            f.write("#!/bin/sh\n")
+        os.chmod(built, 0o755)
+        self.assertEqual(project_program("sorter-tracker"), built)
+        os.environ["SORTER_TRACKER"] = "/opt/tracker"
+        self.assertEqual(project_program("sorter-tracker"), "/opt/tracker")
+
+
+@unittest.skipUnless(os.environ.get("SORTER_TEST_BUILD_DIR"), "the build tree is named by CTest")
+class BuildTree(unittest.TestCase):
+    def test_sourcing_the_environment_finds_the_build_and_the_scripts(self):
+        build = os.environ["SORTER_TEST_BUILD_DIR"]
+        found = subprocess.run(["bash", "-c", f". {build}/sorter-env.sh && command -v sorter-tracker sorter-liggghts "
+                                "run-case && sorter-tracker --help >/dev/null"],
+                               capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"})
+        self.assertEqual(found.returncode, 0, found.stderr)
+        tracker, launcher, run_case = found.stdout.split()
+        self.assertEqual(tracker, os.path.join(build, "bin", "sorter-tracker"))
+        self.assertEqual(launcher, os.path.join(build, "bin", "sorter-liggghts"))
+        self.assertEqual(os.path.realpath(run_case), os.path.join(TOP, "scripts", "run-case"))
+        self.assertTrue(os.path.samefile(tracker, os.path.join(build, "tracker", "tracking", "sorter-tracker")))
+
+
+if __name__ == "__main__":
+    unittest.main()
