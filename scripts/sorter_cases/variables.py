@@ -53,6 +53,7 @@ NUMERIC = {
     "sort_chunk": above(0, 10, " s"),
     "overlap_every": at_least(0),
     "binsize": above(0, 1, " m"),
+    "vtk_every": above(0, 1e3, " s"),
 }
 WHOLE = {"camera_noise_seed", "template_ntry", "record_flight", "overlap_every"}
 
