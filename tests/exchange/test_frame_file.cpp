@@ -86,8 +86,22 @@ TEST_CASE("malformed frames name the file, the line and what was expected", "[fr
   require_error("frame 1\ntime 0\ncount 1\n0 0 1.5\n", 4, "colour class");
   require_error("frame 1\ntime 0\ncount 1\n0 0\n", 4, "found 2");
   require_error("frame 1\ntime 0\ncount 2\n0 0 1\n0 0 1 0.1 0.1\n", 5, "like the first particle line");
-  require_error("frame 1\ntime 0\ncount 1\n0 0 1 -0.1 0.1\n", 4, "extents >= 0");
+  require_error("frame 1\ntime 0\ncount 1\n0 0 1 -0.1 0.1\n", 4, "extent_x [m] (a finite number from 0 to 1e6)");
   require_error("frame 1 2\ntime 0\ncount 0\n", 1, "'frame <value>'");
+}
+
+TEST_CASE("values beyond the protocol's ranges are refused with file and line", "[frame][errors]") {
+  // docs/protocol.md, 'Frame files': |x|, |y| <= 1e6 m, extents 0 to 1e6 m, |t| <= 1e10 s.
+  require_error("frame 1\ntime 0\ncount 1\n-0.05 1e200 1\n", 4, "expected y [m] (a finite number from -1e6 to 1e6), found '1e200'");
+  require_error("frame 1\ntime 0\ncount 1\n-1.000001e6 0 1\n", 4, "x [m] (a finite number from -1e6 to 1e6)");
+  require_error("frame 1\ntime 0\ncount 1\n0 0 1 0.004 2e6\n", 4, "extent_y [m] (a finite number from 0 to 1e6)");
+  require_error("frame 1\ntime 1e11\ncount 0\n", 2, "the frame time [s] (a finite number from -1e10 to 1e10)");
+  require_error("frame 1\ntime 0\ncount 1\n0 -nan 1\n", 4, "y [m] (a finite number from -1e6 to 1e6)");
+  const Frame edge = parse_frame("frame 1\ntime -1e10\ncount 1\n1e6 -1e6 255 1e6 0\n", "x");
+  CHECK(edge.time == -1e10);
+  CHECK(edge.detections.at(0).x == 1e6);
+  CHECK(edge.detections.at(0).y == -1e6);
+  CHECK(edge.detections.at(0).extent_x == 1e6);
 }
 
 TEST_CASE("a NaN is never written into a frame", "[frame][errors]") {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // serve and replay: identical outputs on the same frames, the CSVs of docs/protocol.md, bad input.
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -158,6 +159,7 @@ TEST_CASE("a malformed frame stops replay naming file and line, keeping earlier 
       {"count too small", "frame 60\ntime 0.300000000\ncount 1\n-0.05 0.01 1\n-0.04 0.02 0\n", ":5:", "expected the end"},
       {"not a number", "frame 60\ntime 0.300000000\ncount 1\n-0.05 abc 1\n", ":4:", "y [m]"},
       {"NaN", "frame 60\ntime 0.300000000\ncount 1\nnan 0.01 1\n", ":4:", "finite"},
+      {"y beyond a camera's range", "frame 60\ntime 0.300000000\ncount 1\n-0.05 1e200 1\n", ":4:", "from -1e6 to 1e6"},
       {"missing header", "frame 60\ncount 1\n-0.05 0.01 1\n", ":2:", "'time <value>'"},
       {"time going backwards", "frame 60\ntime 0.100000000\ncount 0\n", ":2:", "expected a time after"},
   };
@@ -192,6 +194,50 @@ TEST_CASE("a malformed frame stops replay naming file and line, keeping earlier 
       CHECK(read(out.path / "commands.csv") == read(clean_out.path / "commands.csv"));
     }
   }
+}
+
+TEST_CASE("serve ends on a refused frame without answering it", "[daemon]") {
+  // docs/protocol.md, 'Order of operations': the tracker never answers a frame it refuses; it
+  // stops naming the file and the line, and the DEM times out waiting for the answer.
+  const testing::BeltScene scene = small_scene();
+  TemporaryDirectory exchange_dir, out;
+  std::string served_error;
+  std::thread daemon([&] {
+    try {
+      run_serve(options_for(Mode::serve, exchange_dir.path, out.path));
+    } catch (const RunError& error) {
+      served_error = error.what();
+    }
+  });
+  const exchange::ExchangeDirectory dem(exchange_dir.path);
+  for (long k = 0; k < 5; ++k) {
+    dem.write_frame(scene.frames[k]);
+    dem.wait_nozzle_commands(k);
+  }
+  dem.publish(exchange::frame_file_name(5), "frame 5\ntime 0.025000000\ncount 1\n-0.05 1e200 1\n");
+  exchange::ExchangeOptions impatient;
+  impatient.timeout = std::chrono::duration<double>(1.0);
+  CHECK_THROWS_AS(exchange::ExchangeDirectory(exchange_dir.path, impatient).wait_nozzle_commands(5),
+                  exchange::ExchangeTimeout);
+  daemon.join();
+  CHECK_THAT(served_error, Catch::Contains((exchange_dir.path / "frame_00000005.txt").string() + ":4:"));
+  CHECK_THAT(served_error, Catch::Contains("from -1e6 to 1e6"));
+  CHECK_THAT(served_error, Catch::Contains("up to frame 4"));
+  CHECK_FALSE(fs::exists(exchange_dir.path / exchange::nozzle_file_name(5)));
+}
+
+TEST_CASE("a prediction that cannot be written leaves no torn row and names the file", "[daemon]") {
+  TemporaryDirectory out;
+  const std::string path = (out.path / "predictions.csv").string();
+  FrameResult result;
+  Prediction p;
+  p.y_exit = 1e200;  // beyond what the CSV's fixed decimals can spell
+  result.predictions.push_back(p);
+  {
+    ResultWriter writer(path, "");
+    CHECK_THROWS_WITH(writer.write(result), Catch::Contains(path) && Catch::Contains("track 0"));
+  }  // closed: whatever it buffered is in the file now
+  CHECK(read(path) == std::string(ResultWriter::predictions_header) + "\n");
 }
 
 TEST_CASE("serve gives up with the awaited file's name when the DEM is silent", "[daemon]") {

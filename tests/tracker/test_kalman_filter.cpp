@@ -99,6 +99,17 @@ TEST_CASE("the time step comes from the frames and composes exactly", "[kalman]"
   CHECK_THROWS_AS(filter.update(e, Position(std::nan(""), 0.0)), std::invalid_argument);
 }
 
+TEST_CASE("a state that is not finite never leaves the filter", "[kalman]") {
+  const KalmanFilter filter = hand_filter();
+  Estimate e;
+  e.mean << 0.0, std::nan(""), 0.0, 0.05;
+  CHECK_THROWS_WITH(filter.predict(e, 0.005), Catch::Contains("state is not finite"));
+  e.mean << 0.0, 1.1, 0.0, 0.05;
+  Innovation corrupted = filter.innovation(e);
+  corrupted.predicted.x() = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(filter.update(e, corrupted, Position(0.0, 0.0)), Catch::Contains("state is not finite"));
+}
+
 TEST_CASE("Joseph-form covariance stays symmetric positive definite on stiff cases", "[kalman]") {
   // A near-exact camera (sigma 1 nm) against a vague prior (1 m, 100 m/s), irregular steps
   // from 1 µs to 50 ms, and a process noise nine decades apart between the axes.

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Prediction to the nozzle bar (docs/tracker.md, 'Prediction and valves') and valve commands, by hand.
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -20,6 +22,16 @@ TEST_CASE("nozzle index is floor((y + 0.09) / p) clamped", "[prediction]") {
   CHECK(bar.nozzle_at(-0.2) == 0);
   CHECK(bar.nozzle_at(0.09) == 15);
   CHECK(bar.nozzle_at(0.5) == 15);
+  CHECK(bar.nozzle_at(1e300) == 15);
+  CHECK(bar.nozzle_at(-1e300) == 0);
+}
+
+TEST_CASE("nozzle_at refuses a position that is not a number instead of casting it", "[prediction]") {
+  const NozzleBar bar;
+  CHECK_THROWS_WITH(bar.nozzle_at(std::nan("")), Catch::Contains("nozzle_at") && Catch::Contains("nan"));
+  CHECK_THROWS_AS(bar.nozzle_at(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  // A bar whose pitch overflows would turn every position into NaN: refused when built.
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{-1.7e308, 1.7e308, 16}), std::invalid_argument);
 }
 
 TEST_CASE("bar crossing from the last filtered state", "[prediction]") {

@@ -78,3 +78,26 @@ TEST_CASE("time must advance, and a refused frame leaves the tracker unchanged",
   CHECK(tracker.tracks().size() == 1);
   CHECK(tracker.tracks()[0].hits == 2);
 }
+
+TEST_CASE("a detection beyond a camera's range is refused naming its row, the tracker unchanged", "[tracker]") {
+  Tracker tracker{TrackerParameters{}};
+  tracker.process(frame_at(0, 0.100, {Detection{-0.05, 0.0, 1}}));
+  try {
+    tracker.process(frame_at(1, 0.105, {Detection{-0.0445, 0.0, 1}, Detection{-0.02, 1e200, 0}}));
+    FAIL("a detection at y = 1e200 was accepted");
+  } catch (const RefusedFrame& refused) {
+    CHECK(refused.row() == 1);
+    CHECK_THAT(refused.what(), Catch::Contains("detection 1") && Catch::Contains("from -1e6 to 1e6"));
+  }
+  CHECK_THROWS_AS(tracker.process(frame_at(1, 0.105, {Detection{std::nan(""), 0.0, 1}})), RefusedFrame);
+  try {
+    tracker.process(frame_at(1, 0.100, {}));
+    FAIL("a time that does not advance was accepted");
+  } catch (const RefusedFrame& refused) {
+    CHECK(refused.row() == RefusedFrame::time_row);
+  }
+  REQUIRE(tracker.tracks().size() == 1);
+  CHECK(tracker.tracks()[0].hits == 1);
+  tracker.process(frame_at(1, 0.105, {Detection{-0.0445, 0.0, 1}}));
+  CHECK(tracker.tracks()[0].hits == 2);
+}

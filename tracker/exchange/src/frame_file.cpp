@@ -46,7 +46,8 @@ Frame parse_frame(std::string_view text, const std::string& source) {
   Frame frame;
   frame.index = reader.integer(reader.expect_keyword_line("frame"), "the frame number");
   if (frame.index < 0) reader.fail("expected a frame number >= 0");
-  frame.time = reader.finite_number(reader.expect_keyword_line("time"), "the frame time [s]");
+  frame.time = reader.number_in_range(reader.expect_keyword_line("time"), "the frame time [s]", -max_abs_time,
+                                       max_abs_time);
   const long count = reader.integer(reader.expect_keyword_line("count"), "the particle count");
   if (count < 0) reader.fail("expected a particle count >= 0");
 
@@ -69,15 +70,14 @@ Frame parse_frame(std::string_view text, const std::string& source) {
                   std::to_string(f.size()));
     }
     Detection d;
-    d.x = reader.finite_number(f[0], "x [m]");
-    d.y = reader.finite_number(f[1], "y [m]");
+    d.x = reader.number_in_range(f[0], "x [m]", -max_abs_coordinate, max_abs_coordinate);
+    d.y = reader.number_in_range(f[1], "y [m]", -max_abs_coordinate, max_abs_coordinate);
     const long color = reader.integer(f[2], "the colour class");
     if (color < 0 || color > 255) reader.fail("expected a colour class from 0 to 255");
     d.color = static_cast<int>(color);
     if (columns == 5) {
-      d.extent_x = reader.finite_number(f[3], "extent_x [m]");
-      d.extent_y = reader.finite_number(f[4], "extent_y [m]");
-      if (d.extent_x < 0.0 || d.extent_y < 0.0) reader.fail("expected extents >= 0");
+      d.extent_x = reader.number_in_range(f[3], "extent_x [m]", 0.0, max_extent);
+      d.extent_y = reader.number_in_range(f[4], "extent_y [m]", 0.0, max_extent);
     }
     frame.detections.push_back(d);
   }

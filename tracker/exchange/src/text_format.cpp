@@ -82,6 +82,20 @@ double LineReader::finite_number(std::string_view field, const char* what) const
   return value;
 }
 
+double LineReader::number_in_range(std::string_view field, const char* what, double min, double max) const {
+  const auto refuse = [&] {
+    fail(std::string("expected ") + what + " (a finite number from " + short_number(min) + " to " +
+         short_number(max) + "), found " + quoted(field));
+  };
+  double value = 0.0;
+  const char* first = field.data();
+  const char* last = field.data() + field.size();
+  if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
+  const auto [end, error] = std::from_chars(first, last, value);
+  if (error != std::errc() || end != last || !(value >= min && value <= max)) refuse();  // NaN fails too
+  return value;
+}
+
 long LineReader::integer(std::string_view field, const char* what) const {
   long value = 0;
   const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
@@ -92,11 +106,34 @@ long LineReader::integer(std::string_view field, const char* what) const {
 }
 
 std::string format_fixed(double value, int decimals) {
-  if (!std::isfinite(value)) throw std::invalid_argument("format_fixed: refusing to write a non-finite number");
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument("format_fixed: refusing to write the non-finite number " + short_number(value));
+  }
   char buffer[128];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  if (error != std::errc()) throw std::invalid_argument("format_fixed: number too large to write");
+  if (error != std::errc()) {
+    throw std::invalid_argument("format_fixed: " + short_number(value) + " is too large to write with " +
+                                std::to_string(decimals) + " decimals");
+  }
   return std::string(buffer, end);
+}
+
+std::string short_number(double value) {
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 6);
+  if (error != std::errc()) return "?";
+  std::string text(buffer, end);
+  // to_chars writes exponents as e+06 and e-07; messages read better as e6 and e-7.
+  const std::size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  std::size_t digits = e + 1;
+  std::string sign;
+  if (text[digits] == '+' || text[digits] == '-') {
+    if (text[digits] == '-') sign = "-";
+    ++digits;
+  }
+  while (digits + 1 < text.size() && text[digits] == '0') ++digits;
+  return text.substr(0, e + 1) + sign + text.substr(digits);
 }
 
 }  // namespace sorter::exchange

@@ -5,7 +5,6 @@
 #include <utility>
 #include <vector>
 
-
 #include "sorter/exchange/exchange_directory.h"
 #include "sorter/exchange/text_format.h"
 
@@ -27,13 +26,28 @@ void open_csv(std::ofstream& stream, const std::string& path, const char* header
   stream.flush();
 }
 
-// Runs the tracker on one frame; a time that does not advance is the frame file's error.
+// Runs the tracker on one frame; a frame it refuses is the frame file's error, at the line of
+// the time ("time T", line 2) or of the detection (after the three header lines).
 const FrameResult& track_frame(Tracker& tracker, const exchange::Frame& frame, const std::string& source) {
   try {
     return tracker.process(frame);
-  } catch (const std::invalid_argument& error) {
-    throw exchange::FormatError(source, 2, error.what());  // line 2 is "time T"
+  } catch (const RefusedFrame& refused) {
+    const std::size_t line = refused.row() == RefusedFrame::time_row ? 2 : 4 + static_cast<std::size_t>(refused.row());
+    throw exchange::FormatError(source, line, refused.what());
   }
+}
+
+std::string prediction_row(const Prediction& p) {
+  return std::to_string(p.track) + ',' + std::to_string(p.color) + ',' + format_fixed(p.t_exit, time_decimals) + ',' +
+         format_fixed(p.x_exit, position_decimals) + ',' + format_fixed(p.y_exit, position_decimals) + ',' +
+         format_fixed(p.vx, speed_decimals) + ',' + format_fixed(p.vy, speed_decimals) + ',' +
+         format_fixed(p.t_bar, time_decimals) + ',' + format_fixed(p.y_bar, position_decimals) + ',' +
+         std::to_string(p.nozzle) + ',' + std::to_string(p.last_frame) + ',' + std::to_string(p.last_row) + '\n';
+}
+
+std::string command_row(long frame, const exchange::ValveCommand& c) {
+  return std::to_string(frame) + ',' + std::to_string(c.valve) + ',' + format_fixed(c.t_open, time_decimals) + ',' +
+         format_fixed(c.t_close, time_decimals) + '\n';
 }
 
 void account(RunSummary& summary, const exchange::Frame& frame, const FrameResult& result) {
@@ -53,23 +67,37 @@ ResultWriter::ResultWriter(const std::string& predictions_path, const std::strin
   open_csv(commands_, commands_path, commands_header);
 }
 
+// Every row of the frame is formatted before any is written, so a value that cannot be written
+// leaves the file as it was after the previous frame: no torn row, no half frame.
 void ResultWriter::write(const FrameResult& result) {
+  std::string predictions, commands;
   if (predictions_.is_open()) {
     for (const Prediction& p : result.predictions) {
-      predictions_ << p.track << ',' << p.color << ',' << format_fixed(p.t_exit, time_decimals) << ','
-                   << format_fixed(p.x_exit, position_decimals) << ',' << format_fixed(p.y_exit, position_decimals)
-                   << ',' << format_fixed(p.vx, speed_decimals) << ',' << format_fixed(p.vy, speed_decimals) << ','
-                   << format_fixed(p.t_bar, time_decimals) << ',' << format_fixed(p.y_bar, position_decimals) << ','
-                   << p.nozzle << ',' << p.last_frame << ',' << p.last_row << '\n';
+      try {
+        predictions += prediction_row(p);
+      } catch (const std::invalid_argument& error) {
+        throw std::runtime_error("cannot write the prediction of track " + std::to_string(p.track) + " into " +
+                                 predictions_path_ + ": " + error.what());
+      }
     }
+  }
+  if (commands_.is_open()) {
+    for (const exchange::ValveCommand& c : result.commands) {
+      try {
+        commands += command_row(result.frame, c);
+      } catch (const std::invalid_argument& error) {
+        throw std::runtime_error("cannot write a command for valve " + std::to_string(c.valve) + " into " +
+                                 commands_path_ + ": " + error.what());
+      }
+    }
+  }
+  if (predictions_.is_open()) {
+    predictions_ << predictions;
     predictions_.flush();
     if (!predictions_) throw std::runtime_error("cannot write " + predictions_path_);
   }
   if (commands_.is_open()) {
-    for (const exchange::ValveCommand& c : result.commands) {
-      commands_ << result.frame << ',' << c.valve << ',' << format_fixed(c.t_open, time_decimals) << ','
-                << format_fixed(c.t_close, time_decimals) << '\n';
-    }
+    commands_ << commands;
     commands_.flush();
     if (!commands_) throw std::runtime_error("cannot write " + commands_path_);
   }

@@ -15,8 +15,9 @@ namespace {
 constexpr int x_index = 0;
 constexpr int y_index = 2;
 
-void require_finite_covariance(const Covariance& p, const char* where) {
-  if (!p.allFinite()) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
+void require_finite(const Estimate& e, const char* where) {
+  if (!e.mean.allFinite()) throw std::invalid_argument(std::string(where) + ": state is not finite");
+  if (!e.covariance.allFinite()) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
 }
 
 }  // namespace
@@ -61,7 +62,7 @@ Estimate KalmanFilter::predict(const Estimate& estimate, double dt) const {
   out.mean = a * estimate.mean;
   out.covariance = a * estimate.covariance * a.transpose() + motion_.process_noise(dt);
   out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
-  require_finite_covariance(out.covariance, "Kalman prediction");
+  require_finite(out, "Kalman prediction");
   return out;
 }
 
@@ -96,7 +97,7 @@ Estimate KalmanFilter::update(const Estimate& estimate, const Innovation& s, con
   i_kh.col(y_index) -= k.col(1);
   out.covariance = i_kh * p * i_kh.transpose() + k * measurement_.noise() * k.transpose();
   out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
-  require_finite_covariance(out.covariance, "Kalman update");
+  require_finite(out, "Kalman update");
   return out;
 }
 

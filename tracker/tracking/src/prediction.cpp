@@ -5,17 +5,24 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sorter/exchange/text_format.h"
+
 namespace sorter::tracking {
 
 int NozzleBar::nozzle_at(double y) const {
   const double index = std::floor((y - y_min) / pitch());
+  // Casting a NaN to int is undefined behaviour, and an infinite y is no position either.
+  if (!std::isfinite(y) || std::isnan(index)) {
+    throw std::invalid_argument("nozzle_at: y = " + exchange::short_number(y) + " gives no valve index (pitch " +
+                                exchange::short_number(pitch()) + " m)");
+  }
   return static_cast<int>(std::clamp(index, 0.0, static_cast<double>(nozzles - 1)));
 }
 
 void NozzleBar::validate() const {
   if (nozzles < 1) throw std::invalid_argument("the nozzle bar needs at least one nozzle");
-  if (!(y_max > y_min) || !std::isfinite(y_min) || !std::isfinite(y_max)) {
-    throw std::invalid_argument("the nozzle bar needs finite y_min < y_max");
+  if (!(y_max > y_min) || !std::isfinite(y_min) || !std::isfinite(y_max) || !std::isfinite(pitch())) {
+    throw std::invalid_argument("the nozzle bar needs finite y_min < y_max with a finite pitch");
   }
 }
 

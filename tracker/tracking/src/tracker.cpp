@@ -9,6 +9,37 @@
 
 namespace sorter::tracking {
 
+namespace {
+
+bool within(double value, double limit) { return std::fabs(value) <= limit; }  // false for NaN
+
+std::string range_text(double limit, const char* unit) {
+  return "from " + exchange::short_number(-limit) + " to " + exchange::short_number(limit) + " " + unit;
+}
+
+// What the frame parser guarantees, checked again for frames built in code.
+void require_camera_frame(const exchange::Frame& frame, std::optional<double> last_time) {
+  if (!within(frame.time, exchange::max_abs_time)) {
+    throw RefusedFrame(RefusedFrame::time_row, "expected a frame time " + range_text(exchange::max_abs_time, "s") +
+                                                   ", found " + exchange::short_number(frame.time));
+  }
+  if (last_time && !(frame.time > *last_time)) {
+    throw RefusedFrame(RefusedFrame::time_row, "expected a time after " + exchange::format_fixed(*last_time, 9) +
+                                                   " s (the previous frame's), found " +
+                                                   exchange::format_fixed(frame.time, 9));
+  }
+  for (std::size_t m = 0; m < frame.detections.size(); ++m) {
+    const exchange::Detection& d = frame.detections[m];
+    if (!within(d.x, exchange::max_abs_coordinate) || !within(d.y, exchange::max_abs_coordinate)) {
+      throw RefusedFrame(static_cast<int>(m), "detection " + std::to_string(m) + ": expected x and y " +
+                                                  range_text(exchange::max_abs_coordinate, "m") + ", found " +
+                                                  exchange::short_number(d.x) + " " + exchange::short_number(d.y));
+    }
+  }
+}
+
+}  // namespace
+
 Tracker::Tracker(const TrackerParameters& parameters)
     : parameters_(parameters),
       filter_(parameters.motion, parameters.measurement),
@@ -20,16 +51,11 @@ Tracker::Tracker(const TrackerParameters& parameters)
 }
 
 const FrameResult& Tracker::process(const exchange::Frame& frame) {
-  if (!std::isfinite(frame.time)) throw std::invalid_argument("frame time is not finite");
-  if (last_time_ && !(frame.time > *last_time_)) {
-    throw std::invalid_argument("expected a time after " + exchange::format_fixed(*last_time_, 9) +
-                                " s (the previous frame's), found " + exchange::format_fixed(frame.time, 9));
-  }
+  require_camera_frame(frame, last_time_);
   measurements_.resize(frame.detections.size());
   positions_.resize(frame.detections.size());
   for (std::size_t m = 0; m < frame.detections.size(); ++m) {
     const exchange::Detection& d = frame.detections[m];
-    if (!std::isfinite(d.x) || !std::isfinite(d.y)) throw std::invalid_argument("non-finite detection");
     positions_[m] << d.x, d.y;
     measurements_[m] = {positions_[m], d.color};
   }

@@ -17,6 +17,12 @@ struct Detection {
   double extent_y = 0.0;  ///< bounding-box size along y [m]
 };
 
+// The ranges a reader accepts (docs/protocol.md, 'Frame files'): far beyond any camera's, so
+// that nothing downstream can overflow or lose the digits a valve's timing needs.
+constexpr double max_abs_coordinate = 1e6;  ///< |x|, |y| [m]
+constexpr double max_extent = 1e6;          ///< extent_x, extent_y [m], from 0
+constexpr double max_abs_time = 1e10;       ///< |t| [s]
+
 struct Frame {
   long index = 0;
   double time = 0.0;

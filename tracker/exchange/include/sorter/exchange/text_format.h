@@ -44,6 +44,8 @@ public:
   [[noreturn]] void fail(const std::string& message) const;
 
   double finite_number(std::string_view field, const char* what) const;
+  /// A finite number in [min, max]; the error names both bounds.
+  double number_in_range(std::string_view field, const char* what, double min, double max) const;
   long integer(std::string_view field, const char* what) const;
 
 private:
@@ -56,7 +58,11 @@ private:
   std::vector<std::string_view> fields_;
 };
 
-/// Formats with the C locale, independent of the process locale.
+/// Formats with the C locale, independent of the process locale. Throws std::invalid_argument,
+/// naming the value, on a non-finite number or one too large for a fixed-point field.
 std::string format_fixed(double value, int decimals);
+
+/// A short spelling for messages: 1e+06 becomes 1e6, 0.0003 stays 0.0003.
+std::string short_number(double value);
 
 }  // namespace sorter::exchange

@@ -17,9 +17,10 @@ struct NozzleBar {
   int nozzles = 16;
 
   double pitch() const { return (y_max - y_min) / nozzles; }
-  /// floor((y - y_min) / pitch), clamped to 0 .. nozzles-1.
+  /// floor((y - y_min) / pitch), clamped to 0 .. nozzles-1. Throws std::invalid_argument for a
+  /// y that is not finite, never casting a NaN.
   int nozzle_at(double y) const;
-  void validate() const;  ///< throws std::invalid_argument
+  void validate() const;  ///< throws std::invalid_argument (also for a pitch that overflows)
 };
 
 /// The filtered state at a track's last measurement.

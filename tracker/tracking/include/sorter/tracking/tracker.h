@@ -4,6 +4,8 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sorter/exchange/frame_file.h"
@@ -44,15 +46,29 @@ struct FrameResult {
   long unpredictable_exits = 0;                    ///< confirmed exits slower than min_exit_speed
 };
 
+/// A frame the tracker cannot take: its time does not advance or is not a camera's, or a
+/// detection is not finite or lies beyond the protocol's range. The tracker is left unchanged.
+class RefusedFrame : public std::invalid_argument {
+public:
+  static constexpr int time_row = -1;  ///< row() when the frame's time is at fault
+
+  RefusedFrame(int row, const std::string& message) : std::invalid_argument(message), row_(row) {}
+  /// The 0-based detection at fault, or time_row.
+  int row() const noexcept { return row_; }
+
+private:
+  int row_;
+};
+
 class Tracker {
 public:
   explicit Tracker(const TrackerParameters& parameters);
   Tracker(const Tracker&) = delete;  // the manager refers to the filter
   Tracker& operator=(const Tracker&) = delete;
 
-  /// Processes the next frame. Throws std::invalid_argument if its time is not after the
-  /// previous frame's (the tracker's state is unchanged then). The result stays valid until
-  /// the next call.
+  /// Processes the next frame. Throws RefusedFrame if its time is not after the previous
+  /// frame's or it holds what no camera sees (the tracker's state is unchanged then). The
+  /// result stays valid until the next call.
   const FrameResult& process(const exchange::Frame& frame);
 
   const std::vector<Track>& tracks() const noexcept { return manager_.tracks(); }
