@@ -104,6 +104,16 @@ TEST_CASE("values beyond the protocol's ranges are refused with file and line", 
   CHECK(edge.detections.at(0).extent_x == 1e6);
 }
 
+TEST_CASE("a count the file cannot hold is refused at its line before anything is allocated", "[frame][errors]") {
+  // n lines take at least 2 n - 1 bytes (a character and a newline each, the last may lack it);
+  // 18 bytes follow the count here, room for at most 9 lines.
+  const std::string rows = "-0.05 0.01 1\n0 0 1";
+  require_error("frame 1\ntime 0\ncount 1000000000\n" + rows, 3, "'count 1000000000' needs at least 1999999999 bytes");
+  require_error("frame 1\ntime 0\ncount 9223372036854775807\n" + rows, 3, "the file holds only 18 bytes after it");
+  require_error("frame 1\ntime 0\ncount 10\n" + rows, 3, "needs at least 19 bytes");
+  require_error("frame 1\ntime 0\ncount 9\n" + rows, 6, "found only 2");  // a count that fits is read line by line
+}
+
 TEST_CASE("a NaN is never written into a frame", "[frame][errors]") {
   Frame f;
   f.detections = {{std::nan(""), 0.0, 0}};

@@ -53,3 +53,9 @@ TEST_CASE("unknown valves and malformed lines are errors, never dropped", "[nozz
   require_error("count 0\n", 1, "'frame <value>'");
   CHECK_NOTHROW(parse_nozzle_commands("frame 1\ncount 1\n31 0.1 0.2\n", "x", 32));
 }
+
+TEST_CASE("a command count the file cannot hold is refused at its line before anything is allocated", "[nozzles][errors]") {
+  require_error("frame 42\ncount 1000000000\n3 0.1 0.2\n", 2, "'count 1000000000' needs at least 1999999999 bytes");
+  require_error("frame 42\ncount 9223372036854775807\n3 0.1 0.2\n", 2, "the file holds only 10 bytes after it");
+  require_error("frame 42\ncount 6\n3 0.1 0.2\n", 2, "needs at least 11 bytes");
+}

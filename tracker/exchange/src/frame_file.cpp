@@ -50,8 +50,9 @@ Frame parse_frame(std::string_view text, const std::string& source) {
                                        max_abs_time);
   const long count = reader.integer(reader.expect_keyword_line("count"), "the particle count");
   if (count < 0) reader.fail("expected a particle count >= 0");
+  reader.expect_room_for(count, "particle lines");
 
-  frame.detections.reserve(static_cast<std::size_t>(count));
+  frame.detections.reserve(static_cast<std::size_t>(count));  // bounded by the text's size now
   std::size_t columns = 0;
   for (long row = 0; row < count; ++row) {
     if (!reader.next()) {

@@ -38,8 +38,9 @@ NozzleCommands parse_nozzle_commands(std::string_view text, const std::string& s
   if (result.frame < 0) reader.fail("expected a frame number >= 0");
   const long count = reader.integer(reader.expect_keyword_line("count"), "the command count");
   if (count < 0) reader.fail("expected a command count >= 0");
+  reader.expect_room_for(count, "command lines");
 
-  result.commands.reserve(static_cast<std::size_t>(count));
+  result.commands.reserve(static_cast<std::size_t>(count));  // bounded by the text's size now
   for (long row = 0; row < count; ++row) {
     if (!reader.next()) {
       reader.fail("expected " + std::to_string(count) + " command lines (header 'count " + std::to_string(count) +

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sorter/exchange/text_format.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -66,6 +67,15 @@ std::string_view LineReader::expect_keyword_line(std::string_view keyword) {
   if (!next()) fail("expected " + expected + ", found the end of the file");
   if (fields_.size() != 2 || fields_[0] != keyword) fail("expected " + expected + ", found " + quoted(line_));
   return fields_[1];
+}
+
+void LineReader::expect_room_for(long rows, const char* rows_what) const {
+  const std::size_t room = text_.size() - std::min(position_, text_.size());
+  const auto wanted = static_cast<unsigned long long>(rows);  // 2 * LONG_MAX fits: no overflow
+  if (rows <= 0 || 2 * wanted - 1 <= room) return;
+  fail("expected a count the rest of the file can hold: " + quoted(line_) + " needs at least " +
+       std::to_string(2 * wanted - 1) + " bytes of " + rows_what + " (a character and a newline each), the file holds only " +
+       std::to_string(room) + " bytes after it");
 }
 
 void LineReader::fail(const std::string& message) const { throw FormatError(source_, line_number_, message); }

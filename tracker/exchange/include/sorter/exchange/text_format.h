@@ -41,6 +41,12 @@ public:
   /// Reads the next line and requires it to be "KEYWORD VALUE"; returns VALUE.
   std::string_view expect_keyword_line(std::string_view keyword);
 
+  /// Fails at the current line (a count header) unless `rows` more lines fit in the rest of the
+  /// text, each at least a character and its newline (2 n - 1 bytes: the last may lack it), so
+  /// that no count makes a reader reserve more than the text can hold. A count that fits is
+  /// left to the line-by-line checks, whose errors are more precise.
+  void expect_room_for(long rows, const char* rows_what) const;
+
   [[noreturn]] void fail(const std::string& message) const;
 
   double finite_number(std::string_view field, const char* what) const;
