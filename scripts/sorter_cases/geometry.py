@@ -22,6 +22,7 @@ import numpy as np
 BELT_WIDTH = 0.18
 BELT_SPEED = 1.1
 BAR_X = 0.075
+VALVES = 16                           # across the belt's width, each BELT_WIDTH / VALVES wide
 GRAVITY = 9.81                        # [m/s^2] along -z: the scene's fix gravity and every flight model
 # Longest triangle edge: moving meshes cost per triangle and step, so keep them coarse.
 MAX_EDGE = 0.12
@@ -107,7 +108,9 @@ class Layout:
                  container_x0=x0, container_x1=x1, container_y0=y0, container_y1=y1,
                  container_z0=z0, container_z1=z1,
                  domain_x0=d[0], domain_x1=d[1], domain_y0=d[2], domain_y1=d[3],
-                 domain_z0=d[4], domain_z1=d[5], bar_x=BAR_X, gravity=GRAVITY)
+                 domain_z0=d[4], domain_z1=d[5], bar_x=BAR_X, gravity=GRAVITY,
+                 belt_half_width=BELT_WIDTH / 2, valves=VALVES, valve_y0=-BELT_WIDTH / 2,
+                 valve_pitch=BELT_WIDTH / VALVES)
         if self.bar_z is not None:
             v["bar_z"] = self.bar_z
         if self.splitter_x is not None:

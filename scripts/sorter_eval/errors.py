@@ -51,12 +51,19 @@ MEETINGS = {
 @dataclass(frozen=True)
 class NozzleBar:
     """Valve i covers y in [y_min + i pitch, y_min + (i + 1) pitch) (docs/protocol.md, 'Valves')."""
-    y_min: float = -0.09
-    pitch: float = 0.01125
-    valves: int = 16
+    y_min: float
+    pitch: float
+    valves: int
 
     def valve(self, y):
         return min(self.valves - 1, max(0, math.floor((y - self.y_min) / self.pitch)))
+
+
+def nozzle_bar_from_geometry(path):
+    """The valves of a geometry.liggghts (geo_valves, geo_valve_y0, geo_valve_pitch); a geometry
+    written before these were (16 valves of 11.25 mm from y = -0.09 m) gets those."""
+    geo = read_geometry(path)
+    return NozzleBar(geo.get("geo_valve_y0", -0.09), geo.get("geo_valve_pitch", 0.01125), int(geo.get("geo_valves", 16)))
 
 
 def valve_openings(path):
@@ -115,7 +122,7 @@ class BodyDiagnosis:
         return self.red != self.rejected
 
 
-def diagnose(separation_path, crossings_path, openings, jet, bar=NozzleBar(), bar_x=0.075,
+def diagnose(separation_path, crossings_path, openings, jet, bar, bar_x=0.075,
              belt_end_x=0.0, margin=0.01, reject_color=1, border=0.002, source_ids=None):
     """One BodyDiagnosis per body caught in a compartment. The crossing of the jets' plane is that
     of the undisturbed path from the belt end (the ideal-CV model's: what a prediction aims at;

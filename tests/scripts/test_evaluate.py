@@ -46,6 +46,10 @@ SEPARATION = """id,color,mass,compartment,ejected
 """
 
 
+# The base case's bar: 16 valves of 11.25 mm from y = -0.09 m.
+BASE_BAR = errors.NozzleBar(y_min=-0.09, pitch=0.01125, valves=16)
+
+
 def write(directory, name, text):
     path = os.path.join(directory, name)
     with open(path, "w") as f:
@@ -215,7 +219,7 @@ class WronglySorted(unittest.TestCase):
         self.assertAlmostEqual(t, low, places=12)
 
     def test_valves_and_openings(self):
-        bar = errors.NozzleBar()
+        bar = BASE_BAR
         self.assertEqual([bar.valve(y) for y in (-0.09, -0.09 + 3.5 * 0.01125, 0.0, 0.2, -1.0)], [0, 3, 8, 15, 0])
         intervals = [(1.0, 1.005), (2.0, 2.005)]
         self.assertEqual(errors.offset_to_opening(intervals, 1.002), 0.0)
@@ -226,7 +230,8 @@ class WronglySorted(unittest.TestCase):
     def test_each_body_in_its_class(self):
         openings = errors.valve_openings(os.path.join(self.run, "tracker-commands.csv"))
         found = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"),
-                                                  os.path.join(self.run, "crossings.csv"), openings, self.jet)}
+                                                  os.path.join(self.run, "crossings.csv"), openings, self.jet,
+                                                  BASE_BAR)}
         self.assertEqual(sorted(found), [1, 2, 3, 4, 5])  # 6 was lost, not caught
         # body 1 meets the jets' plane at t = 1 + s, s = (-b + sqrt(b^2 - 4ac)) / 2a after the belt end,
         # a = 9.81 / 2 * 0.608063, b = 0.793889, c = -0.0628387 * 0.793889 - 0.0483407 * 0.608063:
@@ -257,7 +262,8 @@ class WronglySorted(unittest.TestCase):
         # a body at y = 0.095 (5 mm beyond the bar's end) is valve 15's, met beyond the bar
         off = write(self.run, "off.csv", ERROR_CROSSINGS.replace("4,1,2,1,x,0,+1,4.0,0,0.0,", "4,1,2,1,x,0,+1,4.0,0,0.095,"))
         late = errors.valve_openings(write(self.run, "late.csv", ERROR_COMMANDS + "40,15,4.07,4.08\n"))
-        beyond = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"), off, late, self.jet)}[4]
+        beyond = {d.id: d for d in errors.diagnose(os.path.join(self.run, "separation.csv"), off, late, self.jet,
+                                                   BASE_BAR)}[4]
         self.assertEqual((beyond.valve, beyond.cls, beyond.met), (15, errors.OWN_OPEN, errors.OFF_BAR))
         self.assertAlmostEqual(beyond.border_mm, -5.0, places=6)
         text = errors.report(list(found.values()), "tracker-commands.csv", 0.01)
@@ -275,7 +281,7 @@ class WronglySorted(unittest.TestCase):
             errors.jet_axis_from_geometry(geometry)
         separation = write(self.run, "s.csv", ERROR_SEPARATION.replace("3,0,reject", "3,blue,reject"))
         with self.assertRaisesRegex(InputError, r"s\.csv:4: expected whole numbers in id and color, found '3', 'blue'"):
-            errors.diagnose(separation, os.path.join(self.run, "crossings.csv"), {}, self.jet)
+            errors.diagnose(separation, os.path.join(self.run, "crossings.csv"), {}, self.jet, BASE_BAR)
         empty = os.path.join(self.run, "ground-truth")
         os.makedirs(empty)
         with self.assertRaisesRegex(InputError, r"ground-truth: expected a valve record"):
@@ -315,6 +321,18 @@ WINDOW_TRUTH = """frame,row,id,x,y,vx,vy
 6,0,2,-0.013,-0.02,0.8,0.1
 7,0,2,-0.005,-0.03,1.0,-0.1
 """
+
+
+class ValvesFromGeometry(unittest.TestCase):
+    def test_the_geometry_names_the_valves_and_an_older_one_gets_the_base_bar(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = write(tmp, "geometry.liggghts", "variable geo_valves equal 8\nvariable geo_valve_y0 equal -0.05\n"
+                                                   "variable geo_valve_pitch equal 0.0125\n")
+            bar = errors.nozzle_bar_from_geometry(path)
+            # y = 0 is 0.05 m from the first border: valve floor(0.05 / 0.0125) = 4; beyond the ends, 0 and 7.
+            self.assertEqual((bar.valves, bar.valve(0.0), bar.valve(-1.0), bar.valve(1.0)), (8, 4, 0, 7))
+            older = errors.nozzle_bar_from_geometry(write(tmp, "old.liggghts", "variable geo_bar_x equal 0.075\n"))
+            self.assertEqual(older, BASE_BAR)
 
 
 class WindowMotion(unittest.TestCase):
