@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <thread>
 
@@ -123,6 +124,43 @@ TEST_CASE("a new run refuses a directory that already holds exchange files", "[e
   CHECK_NOTHROW(x.prepare_for_new_run());
   touch(d.path / "frame_00000000.txt");
   CHECK_THROWS_WITH(x.prepare_for_new_run(), Contains("already holds frame_00000000.txt"));
+}
+
+TEST_CASE("the tracker refuses a directory of an earlier run, but not a DEM's first frame", "[exchange][errors]") {
+  for (const char* stale : {"frame_00000001.txt", "frame_00000000.txt.old", "nozzles_00000000.txt", "end", "end.lock",
+                            "nozzles_00000003.txt.lock", "frame_00000005.txt.lock", "results.lock"}) {
+    TemporaryDirectory d;
+    touch(d.path / "frame_00000000.txt");
+    touch(d.path / stale);
+    INFO(stale);
+    CHECK_THROWS_WITH(ExchangeDirectory(d.path).check_fresh_for_serving(),
+                      Contains(d.path.string() + " already holds " + stale) &&
+                          Contains("give every run a fresh directory"));
+  }
+  TemporaryDirectory d;
+  CHECK_NOTHROW(ExchangeDirectory(d.path / "not-yet").check_fresh_for_serving());  // the DEM creates it
+  const ExchangeDirectory x(d.path);
+  touch(d.path / "notes.txt");
+  CHECK_NOTHROW(x.check_fresh_for_serving());
+  // A DEM that started first publishes frame 0 and waits: that is a fresh run.
+  touch(d.path / "frame_00000000.txt.lock");
+  CHECK_NOTHROW(x.check_fresh_for_serving());
+  touch(d.path / "frame_00000000.txt");
+  CHECK_NOTHROW(x.check_fresh_for_serving());
+}
+
+TEST_CASE("a timeout while the awaited file's lock exists says how long it has been held", "[exchange][errors]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path, quick(0.1));
+  touch(d.path / "frame_00000000.txt.lock");
+  fs::last_write_time(d.path / "frame_00000000.txt.lock", std::time(nullptr) - 100);
+  CHECK_THROWS_WITH(x.wait_frame_or_end(0),
+                    Contains("frame_00000000.txt.lock has been held for 10") && Contains("stopped half-way"));
+  touch(d.path / "nozzles_00000000.txt.lock");
+  CHECK_THROWS_WITH(x.wait_nozzle_commands(0), Contains("nozzles_00000000.txt.lock has been held for"));
+  touch(d.path / "end.lock");
+  CHECK_THROWS_WITH(x.wait_frame_or_end(1), Contains("end.lock has been held for"));
+  CHECK_THROWS_WITH(x.wait_frame_or_end(2), Contains("end.lock") && Contains("is the DEM still running?"));
 }
 
 TEST_CASE("an exchange directory that cannot be created is a clear error", "[exchange][errors]") {

@@ -2,6 +2,7 @@
 // serve and replay: identical outputs on the same frames, the CSVs of docs/protocol.md, bad input.
 #include <chrono>
 #include <cstdlib>
+#include <sys/wait.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -238,6 +239,50 @@ TEST_CASE("a prediction that cannot be written leaves no torn row and names the 
     CHECK_THROWS_WITH(writer.write(result), Catch::Contains(path) && Catch::Contains("track 0"));
   }  // closed: whatever it buffered is in the file now
   CHECK(read(path) == std::string(ResultWriter::predictions_header) + "\n");
+}
+
+TEST_CASE("serve refuses an exchange directory of an earlier run before it touches its outputs", "[daemon]") {
+  const testing::BeltScene scene = small_scene();
+  // An old recording (frames and end), an old end alone, a full old run with its answers.
+  for (const char* kind : {"recording", "end", "full run"}) {
+    SECTION(kind) {
+      TemporaryDirectory exchange_dir, out;
+      const exchange::ExchangeDirectory old_run(exchange_dir.path);
+      const std::string what = kind;
+      if (what != "end") {
+        for (long k = 0; k < 10; ++k) {
+          old_run.write_frame(scene.frames[k]);
+          if (what == "full run") old_run.write_nozzle_commands(exchange::NozzleCommands{k, {}});
+        }
+      }
+      old_run.write_end();
+      const DaemonOptions o = options_for(Mode::serve, exchange_dir.path, out.path);
+      write_file(o.predictions_path, "kept\n");
+      CHECK_THROWS_WITH(run_serve(o), Catch::Contains(exchange_dir.path.string() + " already holds end") &&
+                                          Catch::Contains("give every run a fresh directory"));
+      CHECK(read(o.predictions_path) == "kept\n");
+      CHECK_FALSE(fs::exists(o.commands_path));
+    }
+  }
+}
+
+TEST_CASE("the sorter-tracker executable exits 1 on an old end instead of serving nothing", "[daemon]") {
+  TemporaryDirectory exchange_dir;
+  exchange::ExchangeDirectory(exchange_dir.path).write_end();
+  const std::string command = std::string(SORTER_TRACKER_EXECUTABLE) + " serve " + exchange_dir.path.string() +
+                              " --timeout 5 2> " + (exchange_dir.path / "stderr.txt").string();
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK_THAT(read(exchange_dir.path / "stderr.txt"), Catch::Contains("give every run a fresh directory"));
+}
+
+TEST_CASE("serve's timeout on a stale lock says so", "[daemon]") {
+  TemporaryDirectory exchange_dir, out;
+  write_file(exchange_dir.path / "frame_00000000.txt.lock", "");
+  DaemonOptions o = options_for(Mode::serve, exchange_dir.path, out.path);
+  o.timeout = 0.2;
+  CHECK_THROWS_WITH(run_serve(o), Catch::Contains("frame_00000000.txt.lock has been held for"));
 }
 
 TEST_CASE("serve gives up with the awaited file's name when the DEM is silent", "[daemon]") {

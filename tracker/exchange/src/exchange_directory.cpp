@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -47,6 +48,18 @@ bool is_exchange_file(const std::string& name) {
   return starts_with("frame_") || starts_with("nozzles_") || name == ExchangeDirectory::end_marker;
 }
 
+bool is_lock(const std::string& name) {
+  constexpr std::string_view suffix = ".lock";
+  return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// What a fresh run may already hold when the tracker starts: the DEM, if it started first, has
+// published (or is publishing) frame 0 and waits for its answer.
+bool is_first_frame_of_a_waiting_dem(const std::string& name) {
+  const std::string first = frame_file_name(0);
+  return name == first || name == first + ".lock";
+}
+
 // Polls `ready` with a period that starts short (lock-step partners answer within
 // microseconds) and grows while idle (a large DEM scene takes seconds per frame).
 template <class Ready>
@@ -73,8 +86,10 @@ void require_frame_number(long expected, long found, const fs::path& p) {
 
 }  // namespace
 
-ExchangeTimeout::ExchangeTimeout(const fs::path& awaited, double seconds, const std::string& hint)
+ExchangeTimeout::ExchangeTimeout(const fs::path& awaited, double seconds, const std::string& hint,
+                                 const std::string& cause)
     : ExchangeError("timed out after " + format_fixed(seconds, 1) + " s waiting for " + awaited.string() +
+                    (cause.empty() ? std::string() : ": " + cause) +
                     (hint.empty() ? std::string() : " (" + hint + ")")),
       awaited_(awaited.string()) {}
 
@@ -123,9 +138,18 @@ std::string ExchangeDirectory::read_file(const std::string& name) const {
   return content.str();
 }
 
+std::string ExchangeDirectory::held_lock(const std::string& name) const {
+  const fs::path lock = file(name + ".lock");
+  struct stat info {};
+  if (::stat(lock.c_str(), &info) != 0) return {};
+  const double age = std::difftime(std::time(nullptr), info.st_mtime);
+  return "its lock " + lock.string() + " has been held for " + format_fixed(std::max(age, 0.0), 1) +
+         " s (a writer that stopped half-way leaves its lock behind)";
+}
+
 std::string ExchangeDirectory::wait_and_read(const std::string& name, const std::string& hint) const {
   if (!poll_until([&] { return is_published(name); }, options_)) {
-    throw ExchangeTimeout(file(name), options_.timeout.count(), hint);
+    throw ExchangeTimeout(file(name), options_.timeout.count(), hint, held_lock(name));
   }
   return read_file(name);
 }
@@ -144,6 +168,21 @@ void ExchangeDirectory::prepare_for_new_run() const {
                           " from an earlier run: give every run a fresh directory");
     }
   }
+}
+
+void ExchangeDirectory::check_fresh_for_serving() const {
+  boost::system::error_code missing;
+  if (!fs::is_directory(directory_, missing)) return;  // the DEM creates it
+  std::vector<std::string> stale;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    const std::string name = entry.path().filename().string();
+    if ((is_exchange_file(name) || is_lock(name)) && !is_first_frame_of_a_waiting_dem(name)) stale.push_back(name);
+  }
+  if (stale.empty()) return;
+  std::sort(stale.begin(), stale.end());  // the same file named whatever the directory's order
+  throw ExchangeError("exchange directory " + directory_.string() + " already holds " + stale.front() +
+                      (stale.size() > 1 ? " (and " + std::to_string(stale.size() - 1) + " more)" : std::string()) +
+                      " from an earlier run: give every run a fresh directory");
 }
 
 void ExchangeDirectory::write_frame(const Frame& frame) const {
@@ -171,7 +210,11 @@ std::optional<Frame> ExchangeDirectory::wait_frame_or_end(long frame) const {
         return ended;
       },
       options_);
-  if (!ready) throw ExchangeTimeout(file(name), options_.timeout.count(), "is the DEM still running?");
+  if (!ready) {
+    const std::string frame_lock = held_lock(name);
+    throw ExchangeTimeout(file(name), options_.timeout.count(), "is the DEM still running?",
+                          frame_lock.empty() ? held_lock(end_marker) : frame_lock);
+  }
   if (ended) return std::nullopt;
   return read_frame(frame);
 }

@@ -111,14 +111,16 @@ RunError::RunError(const std::string& cause, const RunSummary& summary)
       summary_(summary) {}
 
 RunSummary run_serve(const DaemonOptions& options) {
+  exchange::ExchangeOptions protocol;
+  protocol.timeout = std::chrono::duration<double>(options.timeout);
+  protocol.valve_count = options.tracker.bar.nozzles;
+  const exchange::ExchangeDirectory directory(options.directory, protocol);
+  // Before any output is opened (and truncated): stale frames would be tracked as new ones.
+  directory.check_fresh_for_serving();
   RunSummary summary;
   try {
     Tracker tracker(options.tracker);
     ResultWriter writer(options.predictions_path, options.commands_path);
-    exchange::ExchangeOptions protocol;
-    protocol.timeout = std::chrono::duration<double>(options.timeout);
-    protocol.valve_count = options.tracker.bar.nozzles;
-    const exchange::ExchangeDirectory directory(options.directory, protocol);
     for (long k = 0;; ++k) {
       const std::optional<exchange::Frame> frame = directory.wait_frame_or_end(k);
       if (!frame) break;

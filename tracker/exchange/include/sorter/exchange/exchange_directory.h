@@ -26,7 +26,9 @@ public:
 /// The other side did not publish the awaited file in time.
 class ExchangeTimeout : public ExchangeError {
 public:
-  ExchangeTimeout(const boost::filesystem::path& awaited, double seconds, const std::string& hint);
+  /// `cause`, when known, says why ("its lock ... has been held for 75.0 s"); `hint` what to check.
+  ExchangeTimeout(const boost::filesystem::path& awaited, double seconds, const std::string& hint,
+                  const std::string& cause = {});
   const std::string& awaited() const noexcept { return awaited_; }
 
 private:
@@ -55,7 +57,8 @@ public:
   /// NAME exists and, checked after that, NAME.lock does not.
   bool is_published(const std::string& name) const;
   /// Waits until NAME is published and returns its content; throws ExchangeTimeout.
-  /// `hint` completes the timeout message ("is the tracker running?").
+  /// `hint` completes the timeout message ("is the tracker running?"), which also says how long
+  /// NAME.lock has been held if it still exists.
   std::string wait_and_read(const std::string& name, const std::string& hint) const;
 
   // --- the DEM's side ------------------------------------------------------------------
@@ -67,7 +70,13 @@ public:
   void write_end() const;
 
   // --- the tracker's side --------------------------------------------------------------
-  /// The next frame, or nothing once the DEM has published the end marker.
+  /// Refuses, naming the file, a directory that holds files of an earlier run: any name that
+  /// starts with frame_ or nozzles_, the end marker, or any *.lock, except the first frame
+  /// (frame_00000000.txt and its lock) of a DEM that started before the tracker. A directory
+  /// that does not exist yet is fresh.
+  void check_fresh_for_serving() const;
+  /// The next frame, or nothing once the DEM has published the end marker. A timeout says how
+  /// long the frame's (or the end marker's) lock has been held if one exists.
   std::optional<Frame> wait_frame_or_end(long frame) const;
   void write_nozzle_commands(const NozzleCommands& commands) const;
 
@@ -81,6 +90,8 @@ public:
 private:
   boost::filesystem::path file(const std::string& name) const { return directory_ / name; }
   std::string read_file(const std::string& name) const;
+  /// "its lock D/NAME.lock has been held for 75.0 s ..." if that lock exists, else empty.
+  std::string held_lock(const std::string& name) const;
 
   boost::filesystem::path directory_;
   ExchangeOptions options_;

@@ -51,7 +51,9 @@ private:
   RunSummary summary_;
 };
 
-/// Answers the DEM frame by frame until it publishes `end`. Throws RunError.
+/// Answers the DEM frame by frame until it publishes `end`. Throws exchange::ExchangeError,
+/// before any output is opened, for a directory of an earlier run
+/// (ExchangeDirectory::check_fresh_for_serving), and RunError for anything that stops the run.
 RunSummary run_serve(const DaemonOptions& options);
 /// Tracks every frame_*.txt of options.directory in frame order. Throws RunError.
 RunSummary run_replay(const DaemonOptions& options);
