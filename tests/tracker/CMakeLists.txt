@@ -25,3 +25,8 @@ add_test(NAME sorter_tracker_bad_option COMMAND sorter-tracker replay . --bar-y 
 set_tests_properties(sorter_tracker_bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME sorter_tracker_missing_directory COMMAND sorter-tracker replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-frames)
 set_tests_properties(sorter_tracker_missing_directory PROPERTIES LABELS unit WILL_FAIL TRUE)
+# A value outside its option's range is a bad command line too: status 2, the option named.
+add_test(NAME sorter_tracker_range_error
+         COMMAND sh -c "out=$(\"$0\" replay . --eject-color 300 2>&1); status=$?; echo \"$out\"; \
+test $status -eq 2 && case \"$out\" in *--eject-color*255*300*) true ;; *) false ;; esac" $<TARGET_FILE:sorter-tracker>)
+set_tests_properties(sorter_tracker_range_error PROPERTIES LABELS unit)

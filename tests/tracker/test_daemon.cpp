@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // serve and replay: identical outputs on the same frames, the CSVs of docs/protocol.md, bad input.
+#include <sys/wait.h>
+
 #include <chrono>
 #include <cstdlib>
-#include <sys/wait.h>
 #include <fstream>
 #include <sstream>
 #include <string>

@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/options.h"
+#include "sorter/tracking/tracker.h"
 
 using namespace sorter::tracking;
 
@@ -117,4 +118,104 @@ TEST_CASE("help lists every option with its default", "[options]") {
   CHECK_THAT(help, Catch::Contains("[0.075]"));
   CHECK_THAT(help, Catch::Contains("[0.005]"));
   CHECK_THAT(help, Catch::Contains("docs/protocol.md"));  // where the files are specified
+}
+
+namespace {
+
+// The accepted range of every option (docs/tracker.md, 'Options'): the extremes it accepts and
+// the nearest values it refuses; `context` makes the rest of the command line consistent.
+struct RangeCase {
+  const char* option;
+  const char* lowest;
+  const char* highest;
+  const char* below;  ///< nullptr: no value below the range is a number of the option's type
+  const char* above;
+  std::vector<std::string> context;
+};
+
+const std::vector<RangeCase> range_cases = {
+    {"--bar-x", "-999999", "1e6", "-1e6", "1.000001e6", {"--belt-end-x", "-1e6", "--window-x-max", "-1e6"}},
+    {"--aim-z", "-1e6", "1e6", "-1.000001e6", "1.000001e6", {}},
+    {"--jet-dir-x", "-1e6", "1e6", "-1.000001e6", "1.000001e6", {}},
+    {"--jet-dir-z", "1e-300", "1e6", "0", "1.000001e6", {}},
+    {"--belt-end-x", "-1e6", "0.0749", "-1.000001e6", "0.075", {"--window-x-max", "-1e6"}},
+    {"--release-z", "-1e6", "1e6", "-1.000001e6", "1.000001e6", {}},
+    {"--gravity", "0", "1000", "-1e-9", "1000.001", {}},
+    {"--window-x-max", "-1e6", "0", "-1.000001e6", "1e-9", {}},
+    {"--nozzles", "1", "100000", "0", "100001", {}},
+    {"--y-min", "-1e6", "0.0899", "-1.000001e6", "0.09", {}},
+    {"--y-max", "-0.0899", "1e6", "-0.09", "1.000001e6", {}},
+    {"--duration", "1e-9", "1", "0", "1.000001", {}},
+    {"--eject-color", "0", "255", "-1", "256", {}},
+    {"--neighbor-radius", "0", "0.01125", "-1e-9", "0.0113", {}},
+    {"--measurement-sigma", "1e-9", "0.01", "9e-10", "0.0101", {}},
+    {"--accel-density-x", "0", "1e6", "-1e-9", "1.000001e6", {}},
+    {"--accel-density-y", "0", "1e6", "-1e-9", "1.000001e6", {}},
+    {"--belt-speed", "1e-9", "1000", "0", "1000.001", {}},
+    {"--init-speed-sigma-x", "1e-9", "1000", "0", "1000.001", {}},
+    {"--init-speed-sigma-y", "1e-9", "1000", "0", "1000.001", {}},
+    {"--speed-history", "1", "100000", "0", "100001", {}},
+    {"--gate", "1e-9", "1000", "0", "1000.001", {}},
+    {"--miss-cost", "1e-9", "1e6", "0", "1.000001e6", {}},
+    {"--birth-cost", "1e-9", "1e6", "0", "1.000001e6", {}},
+    {"--confirm-hits", "1", "1000", "0", "1001", {}},
+    {"--max-misses", "0", "1000", "-1", "1001", {}},
+    {"--min-exit-speed", "0.001", "1000", "0.000999", "1000.001", {}},
+    {"--timeout", "1e-9", "1e6", "0", "1.000001e6", {}},
+};
+
+DaemonOptions parse_with(const RangeCase& c, const char* value) {
+  std::vector<std::string> arguments = {"serve", "d"};
+  arguments.insert(arguments.end(), c.context.begin(), c.context.end());
+  arguments.push_back(c.option);
+  arguments.push_back(value);
+  return parse_command_line(arguments);
+}
+
+}  // namespace
+
+TEST_CASE("every option is checked against its range, naming the option, the value and the range", "[options]") {
+  for (const RangeCase& c : range_cases) {
+    INFO(c.option);
+    for (const char* accepted : {c.lowest, c.highest}) {
+      INFO("accepted " << accepted);
+      const DaemonOptions o = parse_with(c, accepted);
+      // Whatever the command line accepts makes a tracker: no range error is left for the run.
+      CHECK_NOTHROW(Tracker{o.tracker});
+    }
+    for (const char* refused : {c.below, c.above}) {
+      if (!refused) continue;
+      INFO("refused " << refused);
+      CHECK_THROWS_AS(parse_with(c, refused), UsageError);
+      CHECK_THROWS_WITH(parse_with(c, refused), Catch::Contains(c.option) && Catch::Contains(refused));
+    }
+  }
+}
+
+TEST_CASE("the nonsense of issue 21 is refused with the accepted range", "[options]") {
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--eject-color", "-1"}),
+                    Catch::Contains("--eject-color") && Catch::Contains("'-1'") && Catch::Contains("0 <= C <= 255"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--eject-color", "300"}), Catch::Contains("0 <= C <= 255"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--speed-history", "-5"}),
+                    Catch::Contains("--speed-history") && Catch::Contains("1 <= N <= 100000"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--duration", "0"}), Catch::Contains("0 < S <= 1"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--nozzles", "99999999999"}),
+                    Catch::Contains("--nozzles") && Catch::Contains("1 <= N <= 100000"));
+}
+
+TEST_CASE("the geometry must be consistent: window, belt end, jets, valves", "[options]") {
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--bar-x", "-0.5"}),
+                    Catch::Contains("--bar-x -0.5") && Catch::Contains("--belt-end-x 0"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--window-x-max", "1"}),
+                    Catch::Contains("--window-x-max 1") && Catch::Contains("--belt-end-x 0"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--belt-end-x", "0.1"}), Catch::Contains("--bar-x 0.075"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--y-min", "0.1"}),
+                    Catch::Contains("--y-min 0.1") && Catch::Contains("--y-max 0.09"));
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--nozzles", "32", "--neighbor-radius", "0.006"}),
+                    Catch::Contains("--neighbor-radius 0.006") && Catch::Contains("pitch"));
+  // Jets tilted so far that the belt end lies beyond their plane: the flight never meets it.
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "--jet-dir-x", "1", "--jet-dir-z", "0.01", "--aim-z", "1"}),
+                    Catch::Contains("--release-z") && Catch::Contains("plane"));
+  // A window that ends before the belt end, and a belt end moved with the jets, are fine.
+  CHECK_NOTHROW(parse_command_line({"replay", "d", "--window-x-max", "-0.01", "--belt-end-x", "0.05", "--bar-x", "0.12"}));
 }

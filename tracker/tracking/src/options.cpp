@@ -2,9 +2,9 @@
 #include "sorter/tracking/options.h"
 
 #include <charconv>
-#include <cmath>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,31 +14,61 @@ namespace sorter::tracking {
 
 namespace {
 
+// The values a numeric option accepts: min <= v <= max, or min < v <= max when min is excluded.
+// Every bound is finite, so the range also refuses NaN and infinity.
+struct Range {
+  double min;
+  double max;
+  bool min_excluded = false;
+
+  bool contains(double v) const { return (min_excluded ? v > min : v >= min) && v <= max; }
+  /// "0 < S <= 1" for the value name S.
+  std::string text(const char* value_name) const {
+    return exchange::short_number(min) + (min_excluded ? " < " : " <= ") + value_name + " <= " +
+           exchange::short_number(max);
+  }
+};
+
+// Bounds shared by many options. Lengths stay within the frames' coordinates (docs/protocol.md,
+// 'Frame files'); speeds, costs and densities are bounded far beyond any sorter's so that every
+// product the tracker forms stays finite.
+constexpr double max_length = 1e6;  // m
+constexpr double max_speed = 1e3;   // m/s
+const Range any_length{-max_length, max_length};
+const Range positive_speed{0.0, max_speed, true};
+
 struct OptionSpec {
   const char* name;
   const char* value_name;  ///< nullptr: a flag without value
+  std::optional<Range> range;
   std::function<std::string(const DaemonOptions&)> default_text;
-  std::function<void(DaemonOptions&, const std::string& name, const std::string& value)> apply;
+  std::function<void(DaemonOptions&, const std::string& value)> apply;
   const char* help;
 };
 
-double parse_number(const std::string& name, const std::string& value) {
+[[noreturn]] void refuse(const char* name, const char* value_name, const char* kind, const Range& range,
+                         const std::string& value) {
+  throw UsageError("option " + std::string(name) + " " + value_name + ": expected " + kind + " " +
+                   range.text(value_name) + ", found '" + value + "'");
+}
+
+double parse_number(const char* name, const char* value_name, const Range& range, const std::string& value) {
   double result = 0.0;
   const char* first = value.data();
   const char* last = value.data() + value.size();
   if (first != last && *first == '+') ++first;
   const auto [end, error] = std::from_chars(first, last, result);
-  if (value.empty() || error != std::errc() || end != last || !std::isfinite(result)) {
-    throw UsageError("option " + name + ": expected a finite number, found '" + value + "'");
+  if (value.empty() || error != std::errc() || end != last || !range.contains(result)) {
+    refuse(name, value_name, "a finite number", range, value);
   }
   return result;
 }
 
-int parse_integer(const std::string& name, const std::string& value) {
+int parse_integer(const char* name, const char* value_name, const Range& range, const std::string& value) {
   int result = 0;
   const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), result);
-  if (value.empty() || error != std::errc() || end != value.data() + value.size()) {
-    throw UsageError("option " + name + ": expected an integer, found '" + value + "'");
+  if (value.empty() || error != std::errc() || end != value.data() + value.size() || !range.contains(result)) {
+    refuse(name, value_name, "an integer", range, value);
   }
   return result;
 }
@@ -51,94 +81,100 @@ std::string number_text(double v) {
 }
 
 template <class Get>
-auto number_option(const char* name, const char* value_name, Get get, const char* help) {
-  return OptionSpec{name, value_name, [get](const DaemonOptions& o) { return number_text(get(o)); },
-                    [get](DaemonOptions& o, const std::string& n, const std::string& v) { get(o) = parse_number(n, v); },
+auto number_option(const char* name, const char* value_name, Get get, Range range, const char* help) {
+  return OptionSpec{name, value_name, range, [get](const DaemonOptions& o) { return number_text(get(o)); },
+                    [=](DaemonOptions& o, const std::string& v) { get(o) = parse_number(name, value_name, range, v); },
                     help};
 }
 
 template <class Get>
-auto integer_option(const char* name, const char* value_name, Get get, const char* help) {
-  return OptionSpec{name, value_name, [get](const DaemonOptions& o) { return std::to_string(get(o)); },
-                    [get](DaemonOptions& o, const std::string& n, const std::string& v) { get(o) = parse_integer(n, v); },
+auto integer_option(const char* name, const char* value_name, Get get, Range range, const char* help) {
+  return OptionSpec{name, value_name, range, [get](const DaemonOptions& o) { return std::to_string(get(o)); },
+                    [=](DaemonOptions& o, const std::string& v) { get(o) = parse_integer(name, value_name, range, v); },
                     help};
 }
 
 template <class Get>
 auto path_option(const char* name, Get get, const char* help) {
-  return OptionSpec{name, "FILE", [](const DaemonOptions&) { return std::string("not written"); },
-                    [get](DaemonOptions& o, const std::string&, const std::string& v) { get(o) = v; }, help};
+  return OptionSpec{name, "FILE", std::nullopt, [](const DaemonOptions&) { return std::string("not written"); },
+                    [get](DaemonOptions& o, const std::string& v) { get(o) = v; }, help};
 }
 
 const std::vector<OptionSpec>& option_table() {
   static const std::vector<OptionSpec> table = {
       // Geometry and valves (docs/protocol.md, 'Valves'; docs/separation.md).
-      number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.x; },
+      number_option("--bar-x", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.x; }, any_length,
                     "x where the jets' axes meet the mean flight path, behind the belt end"),
-      number_option("--aim-z", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.z; },
+      number_option("--aim-z", "M", [](auto& o) -> auto& { return o.tracker.flight.jets.z; }, any_length,
                     "height of the mean flight path at --bar-x (irrelevant for vertical jets)"),
       number_option("--jet-dir-x", "D", [](auto& o) -> auto& { return o.tracker.flight.jets.dir_x; },
-                    "x component of the jets' direction (0: vertical jets, the plane x = --bar-x)"),
+                    Range{-1e6, 1e6}, "x component of the jets' direction (0: vertical jets, the plane x = --bar-x)"),
       number_option("--jet-dir-z", "D", [](auto& o) -> auto& { return o.tracker.flight.jets.dir_z; },
-                    "z component of the jets' direction, > 0 (any length: only the angle counts)"),
-      number_option("--belt-end-x", "M", [](auto& o) -> auto& { return o.tracker.flight.belt_end_x; },
+                    Range{0.0, 1e6, true}, "z component of the jets' direction (any length: only the angle counts)"),
+      number_option("--belt-end-x", "M", [](auto& o) -> auto& { return o.tracker.flight.belt_end_x; }, any_length,
                     "x of the belt end, where the flight begins"),
-      number_option("--release-z", "M", [](auto& o) -> auto& { return o.tracker.flight.release_z; },
+      number_option("--release-z", "M", [](auto& o) -> auto& { return o.tracker.flight.release_z; }, any_length,
                     "height at which the mean flight path leaves the belt end"),
-      number_option("--gravity", "G", [](auto& o) -> auto& { return o.tracker.flight.gravity; },
+      number_option("--gravity", "G", [](auto& o) -> auto& { return o.tracker.flight.gravity; }, Range{0.0, 1e3},
                     "gravitational acceleration along -z during the flight [m/s^2]"),
       number_option("--window-x-max", "M", [](auto& o) -> auto& { return o.tracker.management.window_x_max; },
-                    "downstream edge of the camera window; a missed track predicted beyond it has left"),
-      integer_option("--nozzles", "N", [](auto& o) -> auto& { return o.tracker.bar.nozzles; },
+                    any_length, "downstream edge of the camera window; a missed track predicted beyond it has left"),
+      // The nozzle bar's own limit (fix sorter/nozzlebar, keyword valves).
+      integer_option("--nozzles", "N", [](auto& o) -> auto& { return o.tracker.bar.nozzles; }, Range{1, 100000},
                      "number of valves across the belt"),
-      number_option("--y-min", "M", [](auto& o) -> auto& { return o.tracker.bar.y_min; },
+      number_option("--y-min", "M", [](auto& o) -> auto& { return o.tracker.bar.y_min; }, any_length,
                     "left border of valve 0"),
-      number_option("--y-max", "M", [](auto& o) -> auto& { return o.tracker.bar.y_max; },
+      number_option("--y-max", "M", [](auto& o) -> auto& { return o.tracker.bar.y_max; }, any_length,
                     "right border of the last valve"),
       number_option("--duration", "S", [](auto& o) -> auto& { return o.tracker.valves.duration; },
-                    "valve activation duration d: open t - d/2 to t + d/2 (paper base case 5 ms)"),
+                    Range{0.0, 1.0, true}, "valve activation duration d: open t - d/2 to t + d/2 (paper base case 5 ms)"),
+      // The protocol's colour classes (docs/protocol.md, 'Frame, units and colour classes').
       integer_option("--eject-color", "C", [](auto& o) -> auto& { return o.tracker.valves.eject_color; },
-                     "colour class to eject (majority over the track's measurements)"),
+                     Range{0, 255}, "colour class to eject (majority over the track's measurements)"),
       number_option("--neighbor-radius", "M", [](auto& o) -> auto& { return o.tracker.valves.neighbor_radius; },
+                    Range{0.0, max_length},
                     "also open the neighbouring valve when the predicted y is within M of a valve border (0: off)"),
-      // Filter.
+      // Filter. A sigma below 1 nm would square to nothing against the coordinates; one above a
+      // valve's pitch cannot sort.
       number_option("--measurement-sigma", "M", [](auto& o) -> auto& { return o.tracker.measurement.sigma; },
-                    "standard deviation of a measured centre, per axis (a realistic camera's)"),
+                    Range{1e-9, 0.01}, "standard deviation of a measured centre, per axis (a realistic camera's)"),
       number_option("--accel-density-x", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_x; },
-                    "white-noise acceleration spectral density along x [m^2/s^3]"),
+                    Range{0.0, 1e6}, "white-noise acceleration spectral density along x [m^2/s^3]"),
       number_option("--accel-density-y", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_y; },
-                    "white-noise acceleration spectral density along y [m^2/s^3]"),
+                    Range{0.0, 1e6}, "white-noise acceleration spectral density along y [m^2/s^3]"),
       number_option("--belt-speed", "V", [](auto& o) -> auto& { return o.tracker.management.belt_speed; },
-                    "initial vx of new tracks until confirmed tracks have exited [m/s]"),
-      number_option("--init-speed-sigma-x", "V", [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_x; },
+                    positive_speed, "initial vx of new tracks until confirmed tracks have exited [m/s]"),
+      number_option("--init-speed-sigma-x", "V",
+                    [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_x; }, positive_speed,
                     "uncertainty of a new track's vx [m/s]"),
-      number_option("--init-speed-sigma-y", "V", [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_y; },
+      number_option("--init-speed-sigma-y", "V",
+                    [](auto& o) -> auto& { return o.tracker.management.initial_speed_sigma_y; }, positive_speed,
                     "uncertainty of a new track's vy = 0 [m/s]"),
       integer_option("--speed-history", "N", [](auto& o) -> auto& { return o.tracker.management.speed_history; },
-                     "new tracks start at the median vx of the last N exited confirmed tracks"),
+                     Range{1, 100000}, "new tracks start at the median vx of the last N exited confirmed tracks"),
       // Association and track management.
       number_option("--gate", "G", [](auto& o) -> auto& { return o.tracker.association.gate; },
-                    "chi-square gate on the squared Mahalanobis distance (13.8155: 99.9 %, 2 dof)"),
+                    Range{0.0, 1e3, true}, "chi-square gate on the squared Mahalanobis distance (13.8155: 99.9 %, 2 dof)"),
       number_option("--miss-cost", "C", [](auto& o) -> auto& { return o.tracker.association.miss_cost; },
-                    "cost of a track without measurement in a frame"),
+                    Range{0.0, 1e6, true}, "cost of a track without measurement in a frame"),
       number_option("--birth-cost", "C", [](auto& o) -> auto& { return o.tracker.association.birth_cost; },
-                    "cost of starting a track from a measurement"),
+                    Range{0.0, 1e6, true}, "cost of starting a track from a measurement"),
       integer_option("--confirm-hits", "N", [](auto& o) -> auto& { return o.tracker.management.confirm_hits; },
-                     "measurements before a track is confirmed (only confirmed tracks predict)"),
+                     Range{1, 1000}, "measurements before a track is confirmed (only confirmed tracks predict)"),
       integer_option("--max-misses", "N", [](auto& o) -> auto& { return o.tracker.management.max_misses; },
-                     "consecutive misses inside the window after which a confirmed track is dropped"),
+                     Range{0, 1000}, "consecutive misses inside the window after which a confirmed track is dropped"),
+      // At 1 mm/s a body 2e6 m away reaches the jets within 2e9 s: every time stays writable.
       number_option("--min-exit-speed", "V", [](auto& o) -> auto& { return o.tracker.min_exit_speed; },
-                    "exiting tracks slower than this along x get no prediction [m/s]"),
+                    Range{1e-3, max_speed}, "exiting tracks slower than this along x get no prediction [m/s]"),
       // Outputs and protocol.
       path_option("--predictions", [](auto& o) -> auto& { return o.predictions_path; },
                   "CSV of predictions (docs/protocol.md)"),
       path_option("--commands", [](auto& o) -> auto& { return o.commands_path; },
                   "CSV of valve commands (docs/protocol.md)"),
-      number_option("--timeout", "S", [](auto& o) -> auto& { return o.timeout; },
+      number_option("--timeout", "S", [](auto& o) -> auto& { return o.timeout; }, Range{0.0, 1e6, true},
                     "serve: give up after waiting this long for the next frame"),
-      OptionSpec{"--quiet", nullptr, [](const DaemonOptions&) { return std::string("off"); },
-                 [](DaemonOptions& o, const std::string&, const std::string&) { o.quiet = true; },
-                 "no summary on standard error"},
+      OptionSpec{"--quiet", nullptr, std::nullopt, [](const DaemonOptions&) { return std::string("off"); },
+                 [](DaemonOptions& o, const std::string&) { o.quiet = true; }, "no summary on standard error"},
   };
   return table;
 }
@@ -148,6 +184,36 @@ const OptionSpec* find_option(const std::string& name) {
     if (name == spec.name) return &spec;
   }
   return nullptr;
+}
+
+// The rules between options that no single range can say; each names the options and values.
+void check_geometry(const TrackerParameters& p) {
+  const auto given = [](const char* name, double value) { return std::string(name) + " " + exchange::short_number(value); };
+  const auto refuse = [](const std::string& options, const char* rule) {
+    throw UsageError("options " + options + ": " + rule);
+  };
+  const BeltFlight& flight = p.flight;
+  if (!(p.management.window_x_max <= flight.belt_end_x)) {
+    refuse(given("--window-x-max", p.management.window_x_max) + " and " + given("--belt-end-x", flight.belt_end_x),
+           "the camera window must end at or before the belt end (--window-x-max <= --belt-end-x)");
+  }
+  if (!(flight.jets.x > flight.belt_end_x)) {
+    refuse(given("--bar-x", flight.jets.x) + " and " + given("--belt-end-x", flight.belt_end_x),
+           "the jets must lie behind the belt end (--bar-x > --belt-end-x)");
+  }
+  if (!(flight.jets.signed_distance(flight.belt_end_x, flight.release_z) < 0.0)) {
+    refuse(given("--belt-end-x", flight.belt_end_x) + ", " + given("--release-z", flight.release_z) +
+               " and the jets' plane (--bar-x, --aim-z, --jet-dir-x, --jet-dir-z)",
+           "the flight must start before the jets' plane, or it never meets it");
+  }
+  if (!(p.bar.y_min < p.bar.y_max)) {
+    refuse(given("--y-min", p.bar.y_min) + " and " + given("--y-max", p.bar.y_max), "the bar needs --y-min < --y-max");
+  }
+  if (!(p.valves.neighbor_radius <= p.bar.pitch())) {
+    refuse(given("--neighbor-radius", p.valves.neighbor_radius) + " and the valve pitch " +
+               exchange::short_number(p.bar.pitch()) + " m ((--y-max - --y-min) / --nozzles)",
+           "a radius beyond the pitch would open both neighbours of every valve");
+  }
 }
 
 // The arguments with every @FILE replaced by the words of FILE: whitespace-separated, '#' to
@@ -191,14 +257,23 @@ std::string usage_text() {
   for (const OptionSpec& spec : option_table()) {
     std::string left = std::string("  ") + spec.name + (spec.value_name ? std::string(" ") + spec.value_name : "");
     if (left.size() < 28) left.resize(28, ' ');
-    out << left << spec.help << " [" << spec.default_text(defaults) << "]\n";
+    out << left << spec.help;
+    if (spec.range) out << " (" << spec.range->text(spec.value_name) << ")";
+    out << " [" << spec.default_text(defaults) << "]\n";
   }
-  out << "\n--miss-cost and --birth-cost default to half the gate, so any gated pair is preferred\n"
+  out << "\nBetween options: --window-x-max <= --belt-end-x < --bar-x (the window ends at or before the\n"
+         "belt end, the jets lie behind it); the release point (--belt-end-x, --release-z) lies before\n"
+         "the jets' plane; --y-min < --y-max; --neighbor-radius <= the valve pitch\n"
+         "(--y-max - --y-min) / --nozzles.\n"
+         "\n--miss-cost and --birth-cost default to half the gate, so any gated pair is preferred\n"
          "to a miss plus a birth. @FILE stands for the options written in FILE (whitespace-separated,\n"
          "# starts a comment), e.g. the tracker.args that scripts/make-geometry writes for a scene.\n"
          "The valves are timed for each body's crossing of the plane that holds the jets' axes: it\n"
          "rides the belt at its filtered velocity to --belt-end-x, then falls freely from --release-z\n"
-         "(docs/separation.md); with vertical jets (the default) that is the plane x = --bar-x.\n";
+         "(docs/separation.md); with vertical jets (the default) that is the plane x = --bar-x.\n"
+         "\nExit status: 0 done; 1 the run stopped (bad input, a timeout, an exchange directory of an\n"
+         "earlier run); 2 a bad command line (an unknown option, a value outside its range, options\n"
+         "that contradict each other).\n";
   return out.str();
 }
 
@@ -233,7 +308,7 @@ DaemonOptions parse_command_line(const std::vector<std::string>& given) {
     } else if (equals != std::string::npos) {
       throw UsageError("option " + name + " takes no value");
     }
-    spec->apply(options, name, value);
+    spec->apply(options, value);
     miss_given |= name == "--miss-cost";
     birth_given |= name == "--birth-cost";
   }
@@ -250,13 +325,7 @@ DaemonOptions parse_command_line(const std::vector<std::string>& given) {
   }
   if (positional.size() != 2) throw UsageError("expected exactly one directory after " + positional[0]);
   options.directory = positional[1];
-  if (!(options.timeout > 0.0)) throw UsageError("option --timeout: expected a positive number of seconds");
-  try {
-    options.tracker.flight.validate();
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("options --bar-x, --aim-z, --jet-dir-x, --jet-dir-z, --belt-end-x, --release-z, --gravity: ") +
-                     e.what());
-  }
+  check_geometry(options.tracker);
   return options;
 }
 
