@@ -52,7 +52,12 @@ void expect_record(LineReader& reader, std::string_view keyword, std::size_t val
   if (f.size() != values + 1) reader.fail("expected " + expected);
 }
 
-FieldGeometry parse_header(LineReader& reader, const std::string& source) {
+// The shortest data line, "0 0 0 0 0 0", with the line end before it.
+constexpr long kShortestDataLine = 12;
+
+// `text` is what `reader` reads: the header is checked against what follows it before anything
+// is allocated for the data.
+FieldGeometry parse_header(LineReader& reader, std::string_view text, const std::string& source) {
   FieldGeometry g;
   g.source = source;
   expect_record(reader, "format", 2, "'sorter-jet-field 1'");
@@ -80,6 +85,12 @@ FieldGeometry parse_header(LineReader& reader, const std::string& source) {
   g.cells = reader.integer(reader.fields()[1], "the number of data lines");
   if (g.cells < 0 || g.cells > capacity)
     reader.fail("expected between 0 and " + std::to_string(capacity) + " data lines (the cubes of the box)");
+  const auto header_end = static_cast<std::size_t>(reader.line().data() + reader.line().size() - text.data());
+  const long rest = static_cast<long>(text.size() - header_end);
+  if (g.cells > rest / kShortestDataLine)
+    reader.fail("'cells " + std::to_string(g.cells) + "' announces more data lines than the file holds: only " +
+                std::to_string(rest) + " bytes follow, room for at most " + std::to_string(rest / kShortestDataLine) +
+                " (a data line takes at least " + std::to_string(kShortestDataLine) + " bytes, '0 0 0 0 0 0' and its line end)");
   return g;
 }
 
@@ -89,7 +100,7 @@ FieldGeometry JetField::read_geometry(const std::string& path) {
   // The header is at the top; reading the whole file stays simple and the data is small.
   const std::string text = read_text(path);
   LineReader reader(text, path);
-  return parse_header(reader, path);
+  return parse_header(reader, text, path);
 }
 
 JetField JetField::read(const std::string& path) { return parse(read_text(path), path); }
@@ -97,7 +108,7 @@ JetField JetField::read(const std::string& path) { return parse(read_text(path),
 JetField JetField::parse(std::string_view text, const std::string& source) {
   LineReader reader(text, source);
   JetField field;
-  field.geometry_ = parse_header(reader, source);
+  field.geometry_ = parse_header(reader, text, source);
   const auto& g = field.geometry_;
   const auto n = static_cast<std::size_t>(g.size[0]) * g.size[1] * g.size[2];
   field.velocity_.assign(n, Vec3{0.0, 0.0, 0.0});

@@ -6,7 +6,8 @@ relax_sphere / relax_sphere_stiff / relax_clump / relax_clump_stiff:
     evaluated here independently of the C++ code and integrated with scipy to 1e-10).
 valve_timing: the valve opens at t1 and closes at t2; the body feels the jet exactly then.
 parallel: clumps and spheres across the subdomain boundary in a 16-valve bar, np 1 against np 2.
-bad_input: wrong keywords and files give clear errors naming the keyword or file and line.
+bad_input: wrong keywords and files give clear errors naming the keyword or file and line (a jet
+    field whose header announces more data lines than the file holds, when the fix is defined).
 """
 import math
 import os
@@ -226,6 +227,10 @@ def bad_input(args):
     bad = os.path.join(staged(args, "bad"), "bad.jet")
     with open(bad, "w") as f:
         f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 2 2 2\ncells 1\n0 0 0 1 nan 3\n")
+    # The header alone announces 50 million cubes: refused when the fix is defined, before its 1.2 GB.
+    huge = os.path.join(staged(args, "bad"), "huge.jet")
+    with open(huge, "w") as f:
+        f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 50000000\n")
     cases = [
         (good + " colour red", "unknown keyword 'colour'"),
         ("origin 0 0 0 direction 0 0 1", "keyword 'field FILE' is required"),
@@ -239,8 +244,11 @@ def bad_input(args):
         # The data lines are read at the first opening: the error comes then, with file and line.
         ("field bad.jet origin 0 0 0 direction 0 0 1 open 0 0 1",
          "bad.jet:6: expected a velocity component [m/s] (a finite number), found 'nan'"),
+        ("field huge.jet origin 0 0 0 direction 0 0 1",
+         "huge.jet:5: 'cells 50000000' announces more data lines than the file holds: only 1 bytes follow, "
+         "room for at most 0 (a data line takes at least 12 bytes"),
     ]
-    sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad,))
+    sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad, huge))
     # No valve opens: the bad data lines are never read (a scene without jets loads no field).
     _, screen = sr.run_scene(args, HERE, "in.bad", "bad_never_opened", files=(bad,),
                              variables=dict(arguments="field bad.jet origin 0 0 0 direction 0 0 1"))

@@ -83,7 +83,8 @@ TEST_CASE("Bad field files are refused with file, line and what was expected", "
   CHECK_THAT(error_of(header + "cells 25\n"), Catch::Contains("bad.jet:6: expected between 0 and 24 data lines"));
   CHECK_THAT(error_of(header), Catch::Contains("expected 'cells' followed by the number of data lines, found the end of the file"));
   // Wrong counts, both ways.
-  CHECK_THAT(error_of(header + "cells 2\n0 0 0 1 2 3\n"), Catch::Contains("expected 2 data lines ('cells 2'), found 1"));
+  CHECK_THAT(error_of(header + "cells 2\n0 0 0 1.000 2.000 3.000\n"),
+             Catch::Contains("expected 2 data lines ('cells 2'), found 1"));
   CHECK_THAT(error_of(header + "cells 1\n0 0 0 1 2 3\n1 0 0 1 2 3\n"),
              Catch::Contains("bad.jet:8: expected the end of the data after 1 data lines"));
   // Index outside the box, duplicate, non-number, NaN, Inf, wrong field count, late comment.
@@ -95,9 +96,30 @@ TEST_CASE("Bad field files are refused with file, line and what was expected", "
              Catch::Contains("bad.jet:7: expected a velocity component [m/s] (a finite number), found 'x'"));
   CHECK_THAT(error_of(header + "cells 1\n0 0 0 1 nan 3\n"), Catch::Contains("bad.jet:7: expected a velocity component"));
   CHECK_THAT(error_of(header + "cells 1\n0 0 0 1 2 inf\n"), Catch::Contains("bad.jet:7: expected a velocity component"));
-  CHECK_THAT(error_of(header + "cells 1\n0 0 0 1 2\n"), Catch::Contains("bad.jet:7: expected a data line 'i j k ua ub us', found 5"));
+  CHECK_THAT(error_of(header + "cells 1\n0 0 0 1.0 2.0\n"),
+             Catch::Contains("bad.jet:7: expected a data line 'i j k ua ub us', found 5"));
   CHECK_THAT(error_of(header + "cells 1\n# late\n0 0 0 1 2 3\n"), Catch::Contains("bad.jet:7: comment lines are allowed only before"));
   CHECK_THAT(error_of(header + "cells 1\n0.5 0 0 1 2 3\n"), Catch::Contains("expected a cube index (an integer)"));
+}
+
+TEST_CASE("A header that announces more data lines than the file can hold is refused before any allocation",
+          "[jetfield]") {
+  // Each data line takes at least 12 bytes ("0 0 0 0 0 0" and the line end before it).
+  CHECK_THAT(error_of(header + "cells 2\n0 0 0 1 2 3\n"),
+             Catch::Contains("bad.jet:6: 'cells 2' announces more data lines than the file holds: only 13 bytes "
+                             "follow, room for at most 1 (a data line takes at least 12 bytes"));
+  CHECK_THAT(error_of(header + "cells 1\n"), Catch::Contains("bad.jet:6: 'cells 1' announces more data lines"));
+  // The shortest lines fit exactly, the last one without its line end.
+  CHECK(JetField::parse(header + "cells 2\n0 0 0 0 0 0\n1 0 0 0 0 0", "short.jet").geometry().cells == 2);
+  // The issue's file: 50 million cubes announced by a header alone. Refused from the header, so a
+  // scene refuses it when the fix is defined and never allocates the 1.2 GB of its box.
+  const std::string huge = "format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 50000000\n";
+  const std::string path = "test_jet_field.huge.jet";
+  std::ofstream(path) << huge;
+  CHECK_THROWS_WITH(JetField::read_geometry(path),
+                    Catch::Contains(path + ":5: 'cells 50000000' announces more data lines than the file holds: "
+                                           "only 1 bytes follow, room for at most 0"));
+  std::remove(path.c_str());
 }
 
 TEST_CASE("Reading from disk: the geometry alone, the whole field, a missing file", "[jetfield]") {
