@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 
@@ -18,17 +19,24 @@ namespace {
 
 constexpr int kColumns = kDepartureRowWidth;
 
-void put(FILE *out, double value) { std::fprintf(out, ",%.17g", value); }
+void put(std::string &line, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, ",%.17g", value);
+  line += text;
+}
 
 }  // namespace
 
-void write_departure(FILE *out, const Departure &d) {
-  std::fprintf(out, "%ld,%ld,%.17g,%d,%d,%d", d.id, d.step, d.t, d.clump_type, d.type, d.color);
-  put(out, d.mass);
+std::string departure_line(const Departure &d) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%ld,%ld,%.17g,%d,%d,%d", d.id, d.step, d.t, d.clump_type, d.type, d.color);
+  std::string line = text;
+  put(line, d.mass);
   for (const double *vector : {d.x, d.v, d.omega, d.angmom})
-    for (int k = 0; k < 3; ++k) put(out, vector[k]);
-  for (int k = 0; k < 4; ++k) put(out, d.quat[k]);
-  std::fputc('\n', out);
+    for (int k = 0; k < 3; ++k) put(line, vector[k]);
+  for (int k = 0; k < 4; ++k) put(line, d.quat[k]);
+  line += '\n';
+  return line;
 }
 
 void departure_to_row(const Departure &d, double *row) {

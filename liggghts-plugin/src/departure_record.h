@@ -8,7 +8,6 @@
 #ifndef LMP_SORTER_DEPARTURE_RECORD_H
 #define LMP_SORTER_DEPARTURE_RECORD_H
 
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,10 +34,10 @@ class DepartureRecordError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The CSV header and one row: every real with 17 significant digits, so that a double is read back
-// exactly.
+// The CSV header and one row (with its line end): every real with 17 significant digits, so that a
+// double is read back exactly.
 extern const char *const kDepartureHeader;
-void write_departure(FILE *out, const Departure &d);
+std::string departure_line(const Departure &d);
 
 // A departure as kDepartureRowWidth doubles, the Departure fields in order: how ranks exchange
 // them (gather_rows, MPI_Bcast).

@@ -3,10 +3,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <stdexcept>
 #include <thread>
@@ -71,16 +69,12 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
   if (comm->me == 0) {
     try {
       exchange::ExchangeDirectory(directory_).prepare_for_new_run();
-      if (!truth_path_.empty()) {
-        truth_ = std::fopen(truth_path_.c_str(), "w");
-        if (!truth_) throw std::runtime_error("cannot open truth file " + truth_path_ + ": " + std::strerror(errno));
-        std::fputs("frame,row,id,x,y,vx,vy\n", truth_);
-      }
     } catch (const std::exception &e) {
       root_error = e.what();
     }
   }
   fail_all_if_root_failed(root_error);
+  if (!truth_path_.empty()) truth_ = std::make_unique<RootCsvFile>(lmp, style_name, truth_path_, "frame,row,id,x,y,vx,vy");
 }
 
 /* ----------------------------------------------------------------------
@@ -91,7 +85,6 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
 
 FixSorterCamera::~FixSorterCamera() {
   if (comm->me != 0) return;
-  if (truth_) std::fclose(truth_);
   try {
     exchange::ExchangeDirectory(directory_).write_end();
   } catch (const std::exception &e) {
@@ -210,7 +203,6 @@ void FixSorterCamera::end_of_step() { take_due_frames(); }
 
 void FixSorterCamera::post_run() {
   if (comm->me != 0) return;
-  if (truth_) std::fflush(truth_);
   const std::string unapplied =
       commands_unapplied_ > 0 ? ", " + std::to_string(commands_unapplied_) + " not applied (no 'nozzles' fix)" : "";
   const std::string summary = "fix " + std::string(style_name) + " " + id + ": " + std::to_string(next_frame_) +
@@ -350,9 +342,9 @@ void FixSorterCamera::write_truth(long frame, const std::vector<double> &rows) {
             exchange::format_fixed(row[column_vx], position_decimals) + ',' +
             exchange::format_fixed(row[column_vy], position_decimals) + '\n';
   }
-  if (std::fputs(text.c_str(), truth_) < 0 || std::fflush(truth_) != 0) {
-    throw std::runtime_error("cannot write truth file " + truth_path_ + ": " + std::strerror(errno));
-  }
+  truth_->print("%s", text.c_str());
+  const std::string problem = truth_->flush_on_root();  // every frame, so a run that stops keeps it
+  if (!problem.empty()) throw std::runtime_error(problem);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,8 +14,8 @@ FixStyle(sorter/camera,FixSorterCamera)
 #include "body_access.h"
 #include "centroid_error.h"
 #include "fix.h"
+#include "root_csv_file.h"
 
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,7 +77,7 @@ class FixSorterCamera : public Fix {
   BodyAccess bodies_;
   ValveActuator *actuator_ = nullptr;
   std::unique_ptr<sorter::exchange::ExchangeDirectory> exchange_;  // rank 0 only
-  std::FILE *truth_ = nullptr;                                      // rank 0 only
+  std::unique_ptr<RootCsvFile> truth_;                              // keyword truth
   long next_frame_ = 0;
   double last_frame_time_ = 0.0;
   long last_count_ = 0;

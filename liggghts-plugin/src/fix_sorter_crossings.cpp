@@ -106,8 +106,6 @@ void FixSorterCrossings::post_run() { flush(); }
 void FixSorterCrossings::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  FILE *out = file_->stream();
-  if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kT, kClump, kId, kPlane});
   static const char *const dims[] = {"x", "y", "z"};
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
@@ -115,12 +113,11 @@ void FixSorterCrossings::flush() {
     // A jets' plane is written as dim "jets" at the x where its axes meet the mean flight path.
     const std::size_t plane = static_cast<std::size_t>(row[kPlane]);
     const bool jet = plane >= planes_.size();
-    std::fprintf(out, "%.0f,%.0f,%.0f,%.0f,%s,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId],
-                 row[kClump], row[kType], row[kColour], jet ? "jets" : dims[dim_],
-                 jet ? jets_[plane - planes_.size()].x : planes_[plane], row[kDirection], row[kT], row[kX], row[kY],
-                 row[kZ], row[kVx], row[kVy], row[kVz]);
+    file_->print("%.0f,%.0f,%.0f,%.0f,%s,%.9g,%+.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", row[kId], row[kClump],
+                 row[kType], row[kColour], jet ? "jets" : dims[dim_], jet ? jets_[plane - planes_.size()].x : planes_[plane],
+                 row[kDirection], row[kT], row[kX], row[kY], row[kZ], row[kVx], row[kVy], row[kVz]);
   }
-  std::fflush(out);
+  file_->flush();
 }
 
 }  // namespace LAMMPS_NS

@@ -14,7 +14,6 @@
 
 #include <mpi.h>
 
-#include <cstring>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -99,17 +98,14 @@ void FixSorterDepartures::post_run() { flush(); }
 void FixSorterDepartures::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  FILE *out = file_->stream();
-  if (!out) return;
   sort_rows(all, kDepartureRowWidth, {1, 0});  // step, id
   for (std::size_t r = 0; r < all.size(); r += kDepartureRowWidth) {
     const Departure d = departure_from_row(&all[r]);
     if (!written_.insert(d.id).second) continue;  // back over the plane and out again: departs once
-    write_departure(out, d);
+    file_->print("%s", departure_line(d).c_str());
     departed_ += 1.0;
   }
-  if (std::fflush(out) != 0)
-    error->one(FLERR, ("Fix sorter/departures: cannot write " + file_->path() + ": " + std::strerror(errno)).c_str());
+  file_->flush();
 }
 
 // Bodies departed so far (written at the last flush).

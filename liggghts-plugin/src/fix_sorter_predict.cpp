@@ -294,17 +294,15 @@ void FixSorterPredict::post_run() { flush(); }
 void FixSorterPredict::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  FILE *out = file_->stream();
-  if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kTExit, kClump, kId});
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(out, "%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f,%.0f\n",
+    file_->print("%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f,%.0f\n",
                  row[kModel] == 0 ? "linescan" : "idealcv", row[kId], row[kClump], row[kColour], row[kTExit],
                  row[kXExit], row[kYExit], row[kVx], row[kVy], row[kTBar], row[kYBar], row[kNozzle], row[kTOpen],
                  row[kTClose], row[kScheduled], row[kNeighbour]);
   }
-  std::fflush(out);
+  file_->flush();
 }
 
 // f_ID[1]: predictions made so far, f_ID[2]: valve openings scheduled (all ranks).

@@ -19,7 +19,6 @@
 #include <mpi.h>
 
 #include <cmath>
-#include <cstring>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -217,13 +216,10 @@ void FixSorterRelease::flush_map() {
   if (!map_file_) return;
   std::vector<double> all = gather_rows(world, map_rows_);
   map_rows_.clear();
-  FILE *out = map_file_->stream();
-  if (!out) return;
   sort_rows(all, 4, {0});
   for (std::size_t r = 0; r < all.size(); r += 4)
-    std::fprintf(out, "%.0f,%.0f,%.0f,%.17g\n", all[r], all[r + 1], all[r + 2], all[r + 3]);
-  if (std::fflush(out) != 0)
-    error->one(FLERR, ("Fix sorter/release: cannot write " + map_file_->path() + ": " + std::strerror(errno)).c_str());
+    map_file_->print("%.0f,%.0f,%.0f,%.17g\n", all[r], all[r + 1], all[r + 2], all[r + 3]);
+  map_file_->flush();
 }
 
 // f_ID[1]: bodies released so far; f_ID[2]: bodies of the record still to come.

@@ -14,10 +14,7 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -47,9 +44,10 @@ void keep_earlier(double *mine, const double *other, int n) {
   if (std::isnan(mine[0]) || other[0] < mine[0]) std::copy(other, other + n, mine);
 }
 
-void print_value(FILE *out, double value, const char *format) {
-  std::fputc(',', out);
-  if (!std::isnan(value)) std::fprintf(out, format, value);
+// A field after a comma, 9 decimals; NaN (did not happen) stays empty.
+void print_value(RootCsvFile &table, double value) {
+  table.print(",");
+  if (!std::isnan(value)) table.print("%.9f", value);
 }
 
 }  // namespace
@@ -224,7 +222,7 @@ void FixSorterSeparation::write() {
     }
   const std::vector<double> all = gather_rows(world, rows);
 
-  int error_number = 0;
+  RootCsvFile table(lmp, kStyle, filename_ + ".part", kHeader);
   if (comm->me == 0) {
     std::map<std::pair<int, int>, std::vector<double>> merged;  // (clump, tag), sorted
     for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
@@ -247,35 +245,23 @@ void FixSorterSeparation::write() {
       m[kTargeted] = std::max(m[kTargeted], row[kTargeted]);
     }
 
-    const std::string partial = filename_ + ".part";
-    FILE *out = std::fopen(partial.c_str(), "w");
-    if (out) {
-      std::fprintf(out, "%s\n", kHeader);
-      for (const auto &entry : merged) {
-        const double *m = entry.second.data();
-        const int compartment = static_cast<int>(m[kCompartment]);
-        const char *where = compartment == kAccept   ? "accept"
-                            : compartment == kReject ? "reject"
-                            : m[kPresent] > 0        ? "machine"
-                                                     : "lost";
-        std::fprintf(out, "%d,%d,%.0f,%d,%.12g,%s,", entry.first.second, entry.first.first, m[kType],
-                     colours_.colour_class(static_cast<int>(m[kType])), m[kMass], where);
-        if (!predictors_.empty()) std::fprintf(out, "%.0f", m[kTargeted]);
-        print_value(out, m[kCaught], "%.9f");
-        print_value(out, m[kCaught + 1], "%.9f");
-        print_value(out, m[kCaught + 2], "%.9f");
-        for (int k = 0; k < 4; ++k) print_value(out, m[kBeltEnd + k], "%.9f");
-        for (int k = 0; k < 2; ++k) print_value(out, m[kBar + k], "%.9f");
-        std::fputc('\n', out);
-      }
-      if (std::fclose(out) != 0 || std::rename(partial.c_str(), filename_.c_str()) != 0) error_number = errno ? errno : EIO;
-    } else {
-      error_number = errno;
+    for (const auto &entry : merged) {
+      const double *m = entry.second.data();
+      const int compartment = static_cast<int>(m[kCompartment]);
+      const char *where = compartment == kAccept   ? "accept"
+                          : compartment == kReject ? "reject"
+                          : m[kPresent] > 0        ? "machine"
+                                                   : "lost";
+      table.print("%d,%d,%.0f,%d,%.12g,%s,", entry.first.second, entry.first.first, m[kType],
+                  colours_.colour_class(static_cast<int>(m[kType])), m[kMass], where);
+      if (!predictors_.empty()) table.print("%.0f", m[kTargeted]);
+      for (int k = 0; k < 3; ++k) print_value(table, m[kCaught + k]);
+      for (int k = 0; k < 4; ++k) print_value(table, m[kBeltEnd + k]);
+      for (int k = 0; k < 2; ++k) print_value(table, m[kBar + k]);
+      table.print("\n");
     }
   }
-  MPI_Bcast(&error_number, 1, MPI_INT, 0, world);
-  if (error_number != 0)
-    error->all(FLERR, ("Fix sorter/separation: cannot write " + filename_ + ": " + std::strerror(error_number)).c_str());
+  table.replace(filename_);
 }
 
 }  // namespace LAMMPS_NS

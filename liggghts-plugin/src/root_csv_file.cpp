@@ -1,34 +1,69 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "root_csv_file.h"
 
+#include "gather_rows.h"
+
 #include "error.h"
 #include "lammps.h"
 
 #include <mpi.h>
 
 #include <cerrno>
+#include <cstdarg>
 #include <cstring>
 
 namespace LAMMPS_NS {
 
-RootCsvFile::RootCsvFile(LAMMPS *lmp, const char *style, const std::string &path, const char *header) : path_(path) {
+RootCsvFile::RootCsvFile(LAMMPS *lmp, const char *style, const std::string &path, const char *header)
+    : lmp_(lmp), style_(style), path_(path) {
   int rank = 0;
   MPI_Comm_rank(lmp->world, &rank);
-  int error_number = 0;
   if (rank == 0) {
     file_ = std::fopen(path.c_str(), "w");
-    if (!file_) error_number = errno;
-    else if (std::fprintf(file_, "%s\n", header) < 0 || std::fflush(file_) != 0) error_number = errno ? errno : EIO;
+    if (!file_) error_number_ = errno;
+    else print("%s\n", header);
   }
-  MPI_Bcast(&error_number, 1, MPI_INT, 0, lmp->world);
-  if (error_number != 0) {
-    const std::string message = std::string("Fix ") + style + ": cannot write " + path + ": " + std::strerror(error_number);
-    lmp->error->all(FLERR, message.c_str());
-  }
+  flush();
 }
 
 RootCsvFile::~RootCsvFile() {
-  if (file_) std::fclose(file_);
+  if (file_) std::fclose(file_);  // the owning fix flushed it: nothing is left to fail
+}
+
+void RootCsvFile::print(const char *format, ...) {
+  if (!file_ || error_number_ != 0) return;
+  va_list values;
+  va_start(values, format);
+  if (std::vfprintf(file_, format, values) < 0) error_number_ = errno ? errno : EIO;
+  va_end(values);
+}
+
+std::string RootCsvFile::flush_on_root() {
+  if (file_ && error_number_ == 0 && std::fflush(file_) != 0) error_number_ = errno ? errno : EIO;
+  if (error_number_ == 0) return "";
+  return "cannot write " + path_ + ": " + std::strerror(error_number_);
+}
+
+// Collective: rank 0 knows the problem, every rank stops with it.
+void RootCsvFile::report_on_all_ranks(const std::string &problem) const {
+  const std::string message = broadcast_text(lmp_->world, problem);
+  if (!message.empty()) lmp_->error->all(FLERR, ("Fix " + style_ + ": " + message).c_str());
+}
+
+void RootCsvFile::flush() { report_on_all_ranks(flush_on_root()); }
+
+void RootCsvFile::replace(const std::string &final_path) {
+  std::string problem = flush_on_root();
+  if (file_) {
+    const int closed = std::fclose(file_);
+    const int close_error = errno;
+    file_ = nullptr;
+    if (problem.empty() && closed != 0)
+      problem = "cannot write " + path_ + ": " + std::strerror(close_error);
+    else if (problem.empty() && std::rename(path_.c_str(), final_path.c_str()) != 0)
+      problem = "cannot rename " + path_ + " to " + final_path + ": " + std::strerror(errno);
+  }
+  report_on_all_ranks(problem);
 }
 
 }  // namespace LAMMPS_NS

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// A CSV file that rank 0 writes for a sorter fix (rows gathered there with gather_rows).
+// A CSV file that rank 0 writes for a sorter fix (rows gathered there with gather_rows). Every
+// write is checked: a full disk stops the run with the fix style, the file and the reason, never
+// leaves a file cut short in silence.
 #ifndef LMP_SORTER_ROOT_CSV_FILE_H
 #define LMP_SORTER_ROOT_CSV_FILE_H
 
@@ -19,13 +21,30 @@ class RootCsvFile {
   RootCsvFile(const RootCsvFile &) = delete;
   RootCsvFile &operator=(const RootCsvFile &) = delete;
 
-  // The stream on rank 0, nullptr on the other ranks.
-  FILE *stream() const { return file_; }
-  const std::string &path() const { return path_; }
+  // Rank 0: appends text (a printf format). After a failed write nothing more is written, and
+  // the next flush reports the failure. Other ranks: nothing.
+  void print(const char *format, ...) __attribute__((format(printf, 2, 3)));
+
+  // Rank 0: hands what print() wrote to the system. Returns "" or, for the first failed write,
+  // "cannot write FILE: REASON", for a fix that reports rank 0's errors itself.
+  std::string flush_on_root();
+
+  // Collective: flush_on_root(); on a failure every rank stops with "Fix STYLE: " and its message
+  // (error->all).
+  void flush();
+
+  // Collective, for a record rewritten as a whole: flushes, closes and renames the file to
+  // `final_path`, so that readers never see half of it; a failure stops the run as flush() does.
+  void replace(const std::string &final_path);
 
  private:
+  void report_on_all_ranks(const std::string &problem) const;
+
+  LAMMPS *lmp_;
+  std::string style_;
   FILE *file_ = nullptr;
   std::string path_;
+  int error_number_ = 0;  // errno of the first failed write, 0 while all went well
 };
 
 }  // namespace LAMMPS_NS

@@ -8,6 +8,8 @@ import shutil
 import subprocess
 import sys
 
+LIMIT_FILE_SIZE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "limit_file_size.py")
+
 
 def arguments(description):
     """The options every scene test takes (CTest passes them)."""
@@ -30,9 +32,11 @@ def run_scenes(description, scenes):
     print("PASS")
 
 
-def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False):
+def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False,
+              file_size_limit=None):
     """Copies the input and `files` (relative to scene_dir, or absolute) into workdir/run_name and runs
-    the launcher there.
+    the launcher there; with file_size_limit, no file it writes can grow beyond that many bytes
+    (limit_file_size.py: a full disk).
     Returns (run directory, combined screen output). Fails the test if the run fails (or succeeds
     when expect_failure)."""
     run_dir = os.path.join(args.workdir, run_name)
@@ -44,7 +48,12 @@ def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=N
     for name, value in (variables or {}).items():
         command += ["-var", name] + ([str(v) for v in value] if isinstance(value, (list, tuple)) else [str(value)])
     env = dict(os.environ)
-    if np > 1:
+    if file_size_limit is not None:
+        # Only the launcher's ranks are limited, so always through mpiexec (on one rank, MPI's helper
+        # would be the launcher's child). Their shared-memory segments are files too: TCP needs none.
+        command = command[:1] + [sys.executable, LIMIT_FILE_SIZE, str(file_size_limit)] + command[1:]
+        env.update(OMPI_MCA_btl="self,tcp")
+    if np > 1 or file_size_limit is not None:
         command = ["nice", args.mpiexec, "-np", str(np)] + (["--allow-run-as-root"] if os.geteuid() == 0 else []) + command[1:]
         # No mpi_yield_when_idle: Open MPI yields by itself when there are more ranks than cores,
         # and a rank that yields while it waits for the other at every step gives its core to
