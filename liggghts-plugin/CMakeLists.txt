@@ -41,7 +41,8 @@ sorter_target_warnings(sorter_liggghts_plugin)
 
 add_executable(sorter-liggghts src/launcher.cpp)
 target_link_libraries(sorter-liggghts PRIVATE sorter_liggghts_plugin)
-# The launcher's LAMMPS::post_create must be visible to the library (see launcher.cpp).
-target_link_options(sorter-liggghts PRIVATE "LINKER:--export-dynamic-symbol=_ZN9LAMMPS_NS6LAMMPS11post_createEv")
+# The launcher's LAMMPS::post_create, MPI_Finalize and MPI_Abort must be visible to the library (see launcher.cpp).
+target_link_options(sorter-liggghts PRIVATE "LINKER:--export-dynamic-symbol=_ZN9LAMMPS_NS6LAMMPS11post_createEv"
+                    "LINKER:--export-dynamic-symbol=MPI_Finalize" "LINKER:--export-dynamic-symbol=MPI_Abort")
 sorter_target_warnings(sorter-liggghts)
 install(TARGETS sorter-liggghts RUNTIME DESTINATION bin)

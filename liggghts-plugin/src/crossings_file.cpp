@@ -30,7 +30,7 @@ BeltEndSpeed mean_crossing_speed(const std::string &path, double plane_x) {
   long line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
-    if (line.empty()) continue;
+    if (line.empty() || is_comment_line(line)) continue;
     const std::vector<std::string> fields = split_csv_line(line);
     if (fields.size() != header.size())
       throw CrossingsFileError(path + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +

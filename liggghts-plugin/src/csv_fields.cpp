@@ -8,6 +8,8 @@
 
 namespace LAMMPS_NS {
 
+bool is_comment_line(const std::string &line) { return !line.empty() && line[0] == '#'; }
+
 std::vector<std::string> split_csv_line(const std::string &line) {
   std::vector<std::string> fields;
   std::stringstream in(line);

@@ -77,7 +77,7 @@ std::vector<Departure> read_departures(const std::string &path) {
     throw DepartureRecordError(path + ":1: expected the header of fix sorter/departures: " + kDepartureHeader);
   std::vector<Departure> rows;
   for (long number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
+    if (line.empty() || is_comment_line(line)) continue;
     const std::string where = path + ":" + std::to_string(number) + ": ";
     const std::vector<std::string> fields = split_csv_line(line);
     if (fields.size() != kColumns)

@@ -75,6 +75,7 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
   }
   fail_all_if_root_failed(root_error);
   if (!truth_path_.empty()) truth_ = std::make_unique<RootCsvFile>(lmp, style_name, truth_path_, "frame,row,id,x,y,vx,vy");
+  keep_records(this);
 }
 
 /* ----------------------------------------------------------------------
@@ -84,6 +85,7 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
 ------------------------------------------------------------------------- */
 
 FixSorterCamera::~FixSorterCamera() {
+  forget_records(this);
   if (comm->me != 0) return;
   try {
     exchange::ExchangeDirectory(directory_).write_end();
@@ -345,6 +347,11 @@ void FixSorterCamera::write_truth(long frame, const std::vector<double> &rows) {
   truth_->print("%s", text.c_str());
   const std::string problem = truth_->flush_on_root();  // every frame, so a run that stops keeps it
   if (!problem.empty()) throw std::runtime_error(problem);
+}
+
+// Nothing is held back (the truth file is flushed every frame): only the marker is missing.
+void FixSorterCamera::write_held_records(bool) {
+  if (truth_) truth_->mark_ended_early(true);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,6 +14,7 @@ FixStyle(sorter/camera,FixSorterCamera)
 #include "body_access.h"
 #include "centroid_error.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "root_csv_file.h"
 
 #include <memory>
@@ -28,7 +29,7 @@ namespace LAMMPS_NS {
 
 class ValveActuator;
 
-class FixSorterCamera : public Fix {
+class FixSorterCamera : public Fix, private RecordKeeper {
  public:
   FixSorterCamera(class LAMMPS *, int, char **);
   ~FixSorterCamera() override;
@@ -56,6 +57,7 @@ class FixSorterCamera : public Fix {
   void publish_on_root(long frame, const std::vector<double> &rows);
   void apply_commands(const std::vector<double> &flat);
   void write_truth(long frame, const std::vector<double> &rows);
+  void write_held_records(bool all_ranks) override;
   void fail_all_if_root_failed(const std::string &root_error);
   [[noreturn]] void fail(const std::string &message);
 

@@ -63,9 +63,11 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
 
   step_ = std::make_unique<StepCrossings>(dim_, planes_, jets_);
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
+  keep_records(this);
 }
 
 FixSorterCrossings::~FixSorterCrossings() {
+  forget_records(this);
   flush();  // collective: every rank deletes its fixes (unfix, clear, end of input)
 }
 
@@ -102,6 +104,11 @@ void FixSorterCrossings::end_of_step() {
 }
 
 void FixSorterCrossings::post_run() { flush(); }
+
+void FixSorterCrossings::write_held_records(bool all_ranks) {
+  if (all_ranks) flush();
+  file_->mark_ended_early(all_ranks);
+}
 
 void FixSorterCrossings::flush() {
   std::vector<double> all = gather_rows(world, rows_);

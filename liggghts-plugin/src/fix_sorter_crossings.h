@@ -14,6 +14,7 @@ FixStyle(sorter/crossings,FixSorterCrossings)
 
 #include "body_access.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "root_csv_file.h"
 #include "step_crossings.h"
 
@@ -22,7 +23,7 @@ FixStyle(sorter/crossings,FixSorterCrossings)
 
 namespace LAMMPS_NS {
 
-class FixSorterCrossings : public Fix {
+class FixSorterCrossings : public Fix, private RecordKeeper {
  public:
   FixSorterCrossings(class LAMMPS *, int, char **);
   ~FixSorterCrossings() override;
@@ -34,6 +35,7 @@ class FixSorterCrossings : public Fix {
 
  private:
   void flush();
+  void write_held_records(bool all_ranks) override;
 
   BodyAccess bodies_;
   ColourClasses colours_;

@@ -51,9 +51,13 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) :
   global_freq = 1;
   extscalar = 1;
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kDepartureHeader);
+  keep_records(this);
 }
 
-FixSorterDepartures::~FixSorterDepartures() { flush(); }
+FixSorterDepartures::~FixSorterDepartures() {
+  forget_records(this);
+  flush();
+}
 
 int FixSorterDepartures::setmask() { return POST_INTEGRATE | END_OF_STEP; }
 
@@ -94,6 +98,11 @@ void FixSorterDepartures::end_of_step() {
 }
 
 void FixSorterDepartures::post_run() { flush(); }
+
+void FixSorterDepartures::write_held_records(bool all_ranks) {
+  if (all_ranks) flush();
+  file_->mark_ended_early(all_ranks);
+}
 
 void FixSorterDepartures::flush() {
   std::vector<double> all = gather_rows(world, rows_);

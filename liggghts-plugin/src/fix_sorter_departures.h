@@ -13,6 +13,7 @@ FixStyle(sorter/departures,FixSorterDepartures)
 
 #include "body_access.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "root_csv_file.h"
 
 #include <memory>
@@ -21,7 +22,7 @@ FixStyle(sorter/departures,FixSorterDepartures)
 
 namespace LAMMPS_NS {
 
-class FixSorterDepartures : public Fix {
+class FixSorterDepartures : public Fix, private RecordKeeper {
  public:
   FixSorterDepartures(class LAMMPS *, int, char **);
   ~FixSorterDepartures() override;
@@ -34,6 +35,7 @@ class FixSorterDepartures : public Fix {
 
  private:
   void flush();
+  void write_held_records(bool all_ranks) override;
 
   double plane_x_ = 0.0;
   int flush_every_ = 1000;

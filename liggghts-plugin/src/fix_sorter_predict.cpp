@@ -142,9 +142,13 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
 
   step_ = std::make_unique<StepCrossings>(0, std::vector<double>{flight_.belt_end_x});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
+  keep_records(this);
 }
 
-FixSorterPredict::~FixSorterPredict() { flush(); }
+FixSorterPredict::~FixSorterPredict() {
+  forget_records(this);
+  flush();
+}
 
 // v_pr = the mean belt-end velocity of all bodies in a preliminary run (the line-scan model), read
 // on rank 0.
@@ -290,6 +294,11 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
 }
 
 void FixSorterPredict::post_run() { flush(); }
+
+void FixSorterPredict::write_held_records(bool all_ranks) {
+  if (all_ranks) flush();
+  file_->mark_ended_early(all_ranks);
+}
 
 void FixSorterPredict::flush() {
   std::vector<double> all = gather_rows(world, rows_);

@@ -15,6 +15,7 @@ FixStyle(sorter/predict,FixSorterPredict)
 #include "body_access.h"
 #include "centroid_error.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "root_csv_file.h"
 #include "step_crossings.h"
 
@@ -30,7 +31,7 @@ namespace LAMMPS_NS {
 
 class ValveActuator;
 
-class FixSorterPredict : public Fix {
+class FixSorterPredict : public Fix, private RecordKeeper {
  public:
   FixSorterPredict(class LAMMPS *, int, char **);
   ~FixSorterPredict() override;
@@ -51,6 +52,7 @@ class FixSorterPredict : public Fix {
   int nozzle_at(double y) const;
   void check_actuator_jets() const;
   void flush();
+  void write_held_records(bool all_ranks) override;
 
   Model model_ = Model::IdealCV;
   double linescan_speed_ = 0.0;  // v_pr [m/s]

@@ -58,9 +58,13 @@ FixSorterRelease::FixSorterRelease(LAMMPS *lammps, int narg, char **arg) : Fix(l
   size_vector = 2;
   global_freq = 1;
   extvector = 1;
+  keep_records(this);
 }
 
-FixSorterRelease::~FixSorterRelease() { flush_map(); }
+FixSorterRelease::~FixSorterRelease() {
+  forget_records(this);
+  flush_map();
+}
 
 int FixSorterRelease::setmask() { return PRE_EXCHANGE; }
 
@@ -210,6 +214,14 @@ void FixSorterRelease::release_due() {
                                                       static_cast<double>(d.step), d.t});
   }
   released_ += released_all;
+}
+
+void FixSorterRelease::post_run() { flush_map(); }
+
+void FixSorterRelease::write_held_records(bool all_ranks) {
+  if (!map_file_) return;
+  if (all_ranks) flush_map();
+  map_file_->mark_ended_early(all_ranks);
 }
 
 void FixSorterRelease::flush_map() {

@@ -14,6 +14,7 @@ FixStyle(sorter/release,FixSorterRelease)
 
 #include "departure_record.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "root_csv_file.h"
 
 #include <map>
@@ -22,13 +23,14 @@ FixStyle(sorter/release,FixSorterRelease)
 
 namespace LAMMPS_NS {
 
-class FixSorterRelease : public Fix {
+class FixSorterRelease : public Fix, private RecordKeeper {
  public:
   FixSorterRelease(class LAMMPS *, int, char **);
   ~FixSorterRelease() override;
   int setmask() override;
   void init() override;
   void pre_exchange() override;
+  void post_run() override;
   double compute_vector(int) override;
 
  private:
@@ -37,6 +39,7 @@ class FixSorterRelease : public Fix {
   void release_due();
   void schedule_next();
   void flush_map();
+  void write_held_records(bool all_ranks) override;
 
   std::vector<Departure> record_;
   std::size_t next_ = 0;            // first departure not yet released

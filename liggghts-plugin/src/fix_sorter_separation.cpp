@@ -96,7 +96,10 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
   planes_x_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_, bar_x_});
   catch_ = std::make_unique<StepCrossings>(2, std::vector<double>{catch_z_});
   RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
+  keep_records(this);
 }
+
+FixSorterSeparation::~FixSorterSeparation() { forget_records(this); }
 
 int FixSorterSeparation::setmask() { return POST_FORCE | END_OF_STEP; }
 
@@ -175,11 +178,19 @@ void FixSorterSeparation::end_of_step() {
   }
 }
 
-void FixSorterSeparation::post_run() { write(); }
+void FixSorterSeparation::post_run() { write(false); }
+
+// The table of a run that stops on an error: as far as the run got, marked. A rank alone cannot
+// merge the records of all ranks, and a table whose writing failed is not tried again: either
+// leaves the table of the last run as it is.
+void FixSorterSeparation::write_held_records(bool all_ranks) {
+  if (all_ranks && !writing_) write(true);
+}
 
 // Collective: gathers every rank's records to rank 0, merges them per body (a body that moved
 // between ranks has a record on each) and rewrites the file.
-void FixSorterSeparation::write() {
+void FixSorterSeparation::write(bool ended_early) {
+  writing_ = true;
   bodies_.update();
   std::set<std::int64_t> present;
   for (const BodyState &b : bodies_.bodies()) present.insert(key_of(b.clump, b.tag));
@@ -261,7 +272,9 @@ void FixSorterSeparation::write() {
       table.print("\n");
     }
   }
+  if (ended_early) table.mark_ended_early(true);
   table.replace(filename_);
+  writing_ = false;
 }
 
 }  // namespace LAMMPS_NS

@@ -14,6 +14,7 @@ FixStyle(sorter/separation,FixSorterSeparation)
 
 #include "body_access.h"
 #include "fix.h"
+#include "record_keepers.h"
 #include "step_crossings.h"
 
 #include <cstdint>
@@ -26,9 +27,10 @@ namespace LAMMPS_NS {
 
 class FixSorterPredict;
 
-class FixSorterSeparation : public Fix {
+class FixSorterSeparation : public Fix, private RecordKeeper {
  public:
   FixSorterSeparation(class LAMMPS *, int, char **);
+  ~FixSorterSeparation() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
@@ -49,7 +51,8 @@ class FixSorterSeparation : public Fix {
 
   Record &record_of(const BodyState &b);
   void register_bodies(bool all);
-  void write();
+  void write(bool ended_early);
+  void write_held_records(bool all_ranks) override;
 
   std::string filename_;
   double splitter_point_[3] = {0.0, 0.0, 0.0};
@@ -66,6 +69,7 @@ class FixSorterSeparation : public Fix {
   std::unique_ptr<StepCrossings> catch_;     // z = catch_z
   std::unordered_map<std::int64_t, Record> records_;  // key: (clump << 32) | tag
   int max_tag_seen_[2] = {0, 0};  // sphere, clump: newly created bodies have larger tags
+  bool writing_ = false;           // in write(); still true if an error stopped the run there
 };
 
 }  // namespace LAMMPS_NS

@@ -13,8 +13,15 @@
 // then registers the sorter styles in the new Modify, so they survive `clear`. Should a library
 // bind post_create internally, main() notices that the hook never ran, registers the styles once
 // and warns that `clear` would remove them.
+//
+// Error exits. LIGGGHTS stops a run on an error without deleting its fixes: Error::all and its
+// variants call MPI_Finalize and exit, Error::one calls MPI_Abort. This executable defines both MPI
+// functions (the MPI profiling interface: the library's own are PMPI_Finalize and PMPI_Abort), so
+// that the record fixes still write the rows they hold (record_keepers.h). They are exported like
+// post_create, so LIGGGHTS' calls come here too.
 #include "help_text.h"
 #include "liggghts_version.h"
+#include "record_keepers.h"
 #include "sorter_styles.h"
 
 #include "error.h"
@@ -135,6 +142,22 @@ void LAMMPS::post_create() {
     if (!message.empty()) error->all(FLERR, message.c_str());
   }
   LAMMPS_NS::register_sorter_styles(*modify);
+}
+
+// Error::all and its variants: every rank comes here, so the fixes may gather their rows.
+extern "C" int MPI_Finalize() {
+  LAMMPS_NS::write_held_records(true);
+  return PMPI_Finalize();
+}
+
+// Error::one: this rank alone. On one rank that is the whole run; on several, nothing may wait
+// for the others, which the abort is about to kill.
+extern "C" int MPI_Abort(MPI_Comm comm, int errorcode) {
+  int ranks = 1;
+  PMPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  LAMMPS_NS::write_held_records(ranks == 1);
+  std::fflush(nullptr);  // Error::one's message may still sit in the screen's buffer, which an abort drops
+  return PMPI_Abort(comm, errorcode);
 }
 
 int main(int argc, char **argv) {

@@ -2,9 +2,11 @@
 #include "root_csv_file.h"
 
 #include "gather_rows.h"
+#include "record_keepers.h"
 
 #include "error.h"
 #include "lammps.h"
+#include "update.h"
 
 #include <mpi.h>
 
@@ -40,17 +42,26 @@ void RootCsvFile::print(const char *format, ...) {
 
 std::string RootCsvFile::flush_on_root() {
   if (file_ && error_number_ == 0 && std::fflush(file_) != 0) error_number_ = errno ? errno : EIO;
-  if (error_number_ == 0) return "";
+  if (error_number_ == 0 || reported_) return "";
+  reported_ = true;
   return "cannot write " + path_ + ": " + std::strerror(error_number_);
 }
 
-// Collective: rank 0 knows the problem, every rank stops with it.
-void RootCsvFile::report_on_all_ranks(const std::string &problem) const {
-  const std::string message = broadcast_text(lmp_->world, problem);
-  if (!message.empty()) lmp_->error->all(FLERR, ("Fix " + style_ + ": " + message).c_str());
+void RootCsvFile::report(const std::string &problem) const {
+  if (problem.empty()) return;
+  const std::string message = "Fix " + style_ + ": " + problem;
+  if (stopping_on_error()) {
+    std::fprintf(stderr, "ERROR: %s\n", message.c_str());  // LIGGGHTS has closed its screen and log
+    return;
+  }
+  lmp_->error->all(FLERR, message.c_str());
 }
 
-void RootCsvFile::flush() { report_on_all_ranks(flush_on_root()); }
+void RootCsvFile::flush() {
+  const std::string problem = flush_on_root();
+  if (stopping_on_error()) report(problem);  // not collective: only this rank may be left
+  else report(broadcast_text(lmp_->world, problem));
+}
 
 void RootCsvFile::replace(const std::string &final_path) {
   std::string problem = flush_on_root();
@@ -63,7 +74,16 @@ void RootCsvFile::replace(const std::string &final_path) {
     else if (problem.empty() && std::rename(path_.c_str(), final_path.c_str()) != 0)
       problem = "cannot rename " + path_ + " to " + final_path + ": " + std::strerror(errno);
   }
-  report_on_all_ranks(problem);
+  if (stopping_on_error()) report(problem);
+  else report(broadcast_text(lmp_->world, problem));
+}
+
+void RootCsvFile::mark_ended_early(bool held_rows_written) {
+  if (!file_) return;
+  print("# ended early: the run stopped on an error at step " BIGINT_FORMAT " (t = %.9g s)%s\n",
+        lmp_->update->ntimestep, lmp_->update->get_cur_time(),
+        held_rows_written ? "" : "; the rows held since the last flush are lost");
+  report(flush_on_root());
 }
 
 }  // namespace LAMMPS_NS

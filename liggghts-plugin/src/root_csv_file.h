@@ -26,25 +26,32 @@ class RootCsvFile {
   void print(const char *format, ...) __attribute__((format(printf, 2, 3)));
 
   // Rank 0: hands what print() wrote to the system. Returns "" or, for the first failed write,
-  // "cannot write FILE: REASON", for a fix that reports rank 0's errors itself.
+  // "cannot write FILE: REASON" (once; afterwards the file stays silent), for a fix that reports
+  // rank 0's errors itself.
   std::string flush_on_root();
 
   // Collective: flush_on_root(); on a failure every rank stops with "Fix STYLE: " and its message
   // (error->all).
+  // While the run stops on an error (stopping_on_error()), the message goes to stderr instead.
   void flush();
 
   // Collective, for a record rewritten as a whole: flushes, closes and renames the file to
   // `final_path`, so that readers never see half of it; a failure stops the run as flush() does.
   void replace(const std::string &final_path);
 
+  // Rank 0, as the run stops on an error: appends the comment line that marks the record as ended
+  // early, "# ended early: ...", saying whether the rows the fix held were written, and flushes.
+  void mark_ended_early(bool held_rows_written);
+
  private:
-  void report_on_all_ranks(const std::string &problem) const;
+  void report(const std::string &problem) const;
 
   LAMMPS *lmp_;
   std::string style_;
   FILE *file_ = nullptr;
   std::string path_;
   int error_number_ = 0;  // errno of the first failed write, 0 while all went well
+  bool reported_ = false;
 };
 
 }  // namespace LAMMPS_NS

@@ -13,7 +13,9 @@ class InputError(Exception):
 
 def read_table(path, required, numeric=()):
     """Rows of a CSV with a header line, as dicts. `required` columns must be in the header;
-    `numeric` ones are converted to float and must be finite."""
+    `numeric` ones are converted to float and must be finite. Blank lines and comment lines are
+    skipped: a line that starts with '#' is the marker of a record that ended early (the fixes'
+    doc pages, "Restart, fix_modify, output, ...")."""
     try:
         handle = open(path, newline="")
     except OSError as e:
@@ -30,7 +32,7 @@ def read_table(path, required, numeric=()):
         index = {name: i for i, name in enumerate(header)}
         rows = []
         for line_number, fields in enumerate(reader, start=2):
-            if not fields:
+            if not fields or fields[0].startswith("#"):
                 continue
             if len(fields) != len(header):
                 raise InputError(f"{path}:{line_number}: expected {len(header)} fields like the header, found {len(fields)}")

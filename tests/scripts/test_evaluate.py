@@ -124,6 +124,15 @@ class Scoring(unittest.TestCase):
         with self.assertRaisesRegex(InputError, r"s\.csv:6: expected compartment accept, reject, lost or machine, found 'bin'"):
             scoring.sorting_quality(bad)
 
+    def test_record_that_ended_early_reads_up_to_its_marker(self):
+        # The last line of a fix's record when the run stopped on an error (fix_sorter_crossings.md).
+        marker = "# ended early: the run stopped on an error at step 3900 (t = 0.039 s)\n"
+        ended = write(self.tmp.name, "ended.csv", CROSSINGS + marker)
+        self.assertEqual(scoring.first_crossings(ended, 0.0), scoring.first_crossings(self.crossings, 0.0))
+        bad = write(self.tmp.name, "bad.csv", CROSSINGS.replace("3,1,1,0", marker + "3,1,1,0,soon"))
+        with self.assertRaisesRegex(InputError, r"bad\.csv:7: expected 14 fields like the header, found 15"):
+            scoring.first_crossings(bad, 0.0)
+
     def test_bad_input_names_file_and_line(self):
         bad = write(self.tmp.name, "bad.csv", CROSSINGS.replace("1.08,", "soon,"))
         with self.assertRaisesRegex(InputError, r"bad\.csv:3: expected a number in column t, found 'soon'"):

@@ -36,6 +36,16 @@ TEST_CASE("v_pr is the mean vx of each body's first forward crossing of the plan
   std::remove(path.c_str());
 }
 
+TEST_CASE("a record that ended early is read up to its marker line", "[crossings_file]") {
+  const std::string path = write_file("ended", std::string(kHeader) +
+      "1,0,1,0,x,0,+1,0.10,0,0,0,1.0,0,0\n"
+      "# ended early: the run stopped on an error at step 3900 (t = 0.039 s)\n");
+  const BeltEndSpeed speed = mean_crossing_speed(path, 0.0);
+  CHECK(speed.bodies == 1);
+  CHECK(speed.mean_vx == 1.0);
+  std::remove(path.c_str());
+}
+
 TEST_CASE("a bad crossings file names the file, the line and what was expected", "[crossings_file]") {
   const std::string no_column = write_file("no_column", "id,clump,dim,plane,t,vx\n1,0,x,0,0.1,1.0\n");
   CHECK_THROWS_WITH(mean_crossing_speed(no_column, 0.0), Catch::Contains(no_column + ":1: no column 'direction'"));

@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# What the record fixes write on a full disk (check_records.py).
-sorter_scene_test(plugin.records.disk_full.np1 ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py --scene disk_full --np 1)
-sorter_scene_test(plugin.records.disk_full.np2 ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py --scene disk_full --np 2)
-set_tests_properties(plugin.records.disk_full.np2 PROPERTIES PROCESSORS 2)
+# What the record fixes write on a full disk and when the run stops on an error (check_records.py).
+foreach(scene disk_full error_exit camera_timeout)
+  sorter_scene_test(plugin.records.${scene}.np1 ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py --scene ${scene} --np 1)
+  sorter_scene_test(plugin.records.${scene}.np2 ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py --scene ${scene} --np 2)
+  set_tests_properties(plugin.records.${scene}.np2 PROPERTIES PROCESSORS 2)
+endforeach()
+sorter_scene_test(plugin.records.abort.np1 ${CMAKE_CURRENT_SOURCE_DIR}/check_records.py --scene abort --np 1)

@@ -32,10 +32,12 @@ Departure example() {
 
 }  // namespace
 
-TEST_CASE("a departure line reads back exactly", "[departures]") {
+TEST_CASE("a departure line reads back exactly, and a record that ended early up to its marker", "[departures]") {
   const Departure d = example();
   const std::string path = "departure_record_test.csv";
-  std::ofstream(path) << kDepartureHeader << '\n' << departure_line(d);
+  std::ofstream(path) << kDepartureHeader << '\n'
+                      << departure_line(d)
+                      << "# ended early: the run stopped on an error at step 3900 (t = 0.039 s)\n";
   const std::vector<Departure> rows = read_departures(path);
   REQUIRE(rows.size() == 1);
   const Departure &r = rows[0];
