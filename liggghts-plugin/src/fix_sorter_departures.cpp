@@ -14,7 +14,6 @@
 
 #include <mpi.h>
 
-#include <cstring>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -52,9 +51,13 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) :
   global_freq = 1;
   extscalar = 1;
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kDepartureHeader);
+  keep_records(this);
 }
 
-FixSorterDepartures::~FixSorterDepartures() { flush(); }
+FixSorterDepartures::~FixSorterDepartures() {
+  forget_records(this);
+  flush();
+}
 
 int FixSorterDepartures::setmask() { return POST_INTEGRATE | END_OF_STEP; }
 
@@ -96,20 +99,22 @@ void FixSorterDepartures::end_of_step() {
 
 void FixSorterDepartures::post_run() { flush(); }
 
+void FixSorterDepartures::write_held_records(bool all_ranks) {
+  if (all_ranks) flush();
+  file_->mark_ended_early(all_ranks);
+}
+
 void FixSorterDepartures::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  FILE *out = file_->stream();
-  if (!out) return;
   sort_rows(all, kDepartureRowWidth, {1, 0});  // step, id
   for (std::size_t r = 0; r < all.size(); r += kDepartureRowWidth) {
     const Departure d = departure_from_row(&all[r]);
     if (!written_.insert(d.id).second) continue;  // back over the plane and out again: departs once
-    write_departure(out, d);
+    file_->print("%s", departure_line(d).c_str());
     departed_ += 1.0;
   }
-  if (std::fflush(out) != 0)
-    error->one(FLERR, ("Fix sorter/departures: cannot write " + file_->path() + ": " + std::strerror(errno)).c_str());
+  file_->flush();
 }
 
 // Bodies departed so far (written at the last flush).

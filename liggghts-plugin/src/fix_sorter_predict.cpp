@@ -142,9 +142,13 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
 
   step_ = std::make_unique<StepCrossings>(0, std::vector<double>{flight_.belt_end_x});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
+  keep_records(this);
 }
 
-FixSorterPredict::~FixSorterPredict() { flush(); }
+FixSorterPredict::~FixSorterPredict() {
+  forget_records(this);
+  flush();
+}
 
 // v_pr = the mean belt-end velocity of all bodies in a preliminary run (the line-scan model), read
 // on rank 0.
@@ -291,20 +295,23 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
 
 void FixSorterPredict::post_run() { flush(); }
 
+void FixSorterPredict::write_held_records(bool all_ranks) {
+  if (all_ranks) flush();
+  file_->mark_ended_early(all_ranks);
+}
+
 void FixSorterPredict::flush() {
   std::vector<double> all = gather_rows(world, rows_);
   rows_.clear();
-  FILE *out = file_->stream();
-  if (!out || all.empty()) return;
   sort_rows(all, kRowWidth, {kTExit, kClump, kId});
   for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
     const double *row = &all[r];
-    std::fprintf(out, "%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f,%.0f\n",
+    file_->print("%s,%.0f,%.0f,%.0f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.0f,%.9f,%.9f,%.0f,%.0f\n",
                  row[kModel] == 0 ? "linescan" : "idealcv", row[kId], row[kClump], row[kColour], row[kTExit],
                  row[kXExit], row[kYExit], row[kVx], row[kVy], row[kTBar], row[kYBar], row[kNozzle], row[kTOpen],
                  row[kTClose], row[kScheduled], row[kNeighbour]);
   }
-  std::fflush(out);
+  file_->flush();
 }
 
 // f_ID[1]: predictions made so far, f_ID[2]: valve openings scheduled (all ranks).

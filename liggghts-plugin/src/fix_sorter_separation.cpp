@@ -14,10 +14,7 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -47,9 +44,10 @@ void keep_earlier(double *mine, const double *other, int n) {
   if (std::isnan(mine[0]) || other[0] < mine[0]) std::copy(other, other + n, mine);
 }
 
-void print_value(FILE *out, double value, const char *format) {
-  std::fputc(',', out);
-  if (!std::isnan(value)) std::fprintf(out, format, value);
+// A field after a comma, 9 decimals; NaN (did not happen) stays empty.
+void print_value(RootCsvFile &table, double value) {
+  table.print(",");
+  if (!std::isnan(value)) table.print("%.9f", value);
 }
 
 }  // namespace
@@ -98,7 +96,10 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
   planes_x_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_, bar_x_});
   catch_ = std::make_unique<StepCrossings>(2, std::vector<double>{catch_z_});
   RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
+  keep_records(this);
 }
+
+FixSorterSeparation::~FixSorterSeparation() { forget_records(this); }
 
 int FixSorterSeparation::setmask() { return POST_FORCE | END_OF_STEP; }
 
@@ -177,11 +178,19 @@ void FixSorterSeparation::end_of_step() {
   }
 }
 
-void FixSorterSeparation::post_run() { write(); }
+void FixSorterSeparation::post_run() { write(false); }
+
+// The table of a run that stops on an error: as far as the run got, marked. A rank alone cannot
+// merge the records of all ranks, and a table whose writing failed is not tried again: either
+// leaves the table of the last run as it is.
+void FixSorterSeparation::write_held_records(bool all_ranks) {
+  if (all_ranks && !writing_) write(true);
+}
 
 // Collective: gathers every rank's records to rank 0, merges them per body (a body that moved
 // between ranks has a record on each) and rewrites the file.
-void FixSorterSeparation::write() {
+void FixSorterSeparation::write(bool ended_early) {
+  writing_ = true;
   bodies_.update();
   std::set<std::int64_t> present;
   for (const BodyState &b : bodies_.bodies()) present.insert(key_of(b.clump, b.tag));
@@ -224,7 +233,7 @@ void FixSorterSeparation::write() {
     }
   const std::vector<double> all = gather_rows(world, rows);
 
-  int error_number = 0;
+  RootCsvFile table(lmp, kStyle, filename_ + ".part", kHeader);
   if (comm->me == 0) {
     std::map<std::pair<int, int>, std::vector<double>> merged;  // (clump, tag), sorted
     for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
@@ -247,35 +256,25 @@ void FixSorterSeparation::write() {
       m[kTargeted] = std::max(m[kTargeted], row[kTargeted]);
     }
 
-    const std::string partial = filename_ + ".part";
-    FILE *out = std::fopen(partial.c_str(), "w");
-    if (out) {
-      std::fprintf(out, "%s\n", kHeader);
-      for (const auto &entry : merged) {
-        const double *m = entry.second.data();
-        const int compartment = static_cast<int>(m[kCompartment]);
-        const char *where = compartment == kAccept   ? "accept"
-                            : compartment == kReject ? "reject"
-                            : m[kPresent] > 0        ? "machine"
-                                                     : "lost";
-        std::fprintf(out, "%d,%d,%.0f,%d,%.12g,%s,", entry.first.second, entry.first.first, m[kType],
-                     colours_.colour_class(static_cast<int>(m[kType])), m[kMass], where);
-        if (!predictors_.empty()) std::fprintf(out, "%.0f", m[kTargeted]);
-        print_value(out, m[kCaught], "%.9f");
-        print_value(out, m[kCaught + 1], "%.9f");
-        print_value(out, m[kCaught + 2], "%.9f");
-        for (int k = 0; k < 4; ++k) print_value(out, m[kBeltEnd + k], "%.9f");
-        for (int k = 0; k < 2; ++k) print_value(out, m[kBar + k], "%.9f");
-        std::fputc('\n', out);
-      }
-      if (std::fclose(out) != 0 || std::rename(partial.c_str(), filename_.c_str()) != 0) error_number = errno ? errno : EIO;
-    } else {
-      error_number = errno;
+    for (const auto &entry : merged) {
+      const double *m = entry.second.data();
+      const int compartment = static_cast<int>(m[kCompartment]);
+      const char *where = compartment == kAccept   ? "accept"
+                          : compartment == kReject ? "reject"
+                          : m[kPresent] > 0        ? "machine"
+                                                   : "lost";
+      table.print("%d,%d,%.0f,%d,%.12g,%s,", entry.first.second, entry.first.first, m[kType],
+                  colours_.colour_class(static_cast<int>(m[kType])), m[kMass], where);
+      if (!predictors_.empty()) table.print("%.0f", m[kTargeted]);
+      for (int k = 0; k < 3; ++k) print_value(table, m[kCaught + k]);
+      for (int k = 0; k < 4; ++k) print_value(table, m[kBeltEnd + k]);
+      for (int k = 0; k < 2; ++k) print_value(table, m[kBar + k]);
+      table.print("\n");
     }
   }
-  MPI_Bcast(&error_number, 1, MPI_INT, 0, world);
-  if (error_number != 0)
-    error->all(FLERR, ("Fix sorter/separation: cannot write " + filename_ + ": " + std::strerror(error_number)).c_str());
+  if (ended_early) table.mark_ended_early(true);
+  table.replace(filename_);
+  writing_ = false;
 }
 
 }  // namespace LAMMPS_NS
