@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The particle-fluid force of Pieper et al. (2018), eq. 9 to 12: Di Felice's voidage
 // correction with the Hölzer-Sommerfeld drag coefficient for non-spherical particles, and
-// the exponential update that keeps it stable when the drag relaxation time is shorter than
-// the time step. Pure functions of plain numbers; no LIGGGHTS.
+// its integration over a time step: the friction coefficient averaged along the exact slip
+// history and the exponential update, stable and accurate also when the drag relaxation time
+// is shorter than the time step. Pure functions of plain numbers; no LIGGGHTS.
 #ifndef SORTER_DRAG_LAW_H
 #define SORTER_DRAG_LAW_H
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace sorter::drag {
@@ -68,12 +71,61 @@ class FrictionLaw {
 double relaxation_factor(double x);
 
 /// The constant force that, acting on a body of mass m over dt, changes its slip
-/// w = u_f - u_p exactly as the linear drag ODE m dw/dt = -beta w does (beta frozen at the
-/// slip at the start of the step): F = m w (1 - exp(-dt/tau)) / dt with tau = m / beta.
-/// This is beta w for dt << tau and never more than m w / dt, so the slip decays monotonically
-/// for every time step (no overshoot, no sign change). Returns the factor F / (beta w) =
-/// relaxation_factor(beta dt / m).
+/// w = u_f - u_p exactly as the drag ODE m dw/dt = -beta w does for a beta constant over the
+/// step: F = m w (1 - exp(-dt/tau)) / dt with tau = m / beta. This is beta w for dt << tau and
+/// never more than m w / dt, so the slip decays monotonically for every time step (no
+/// overshoot, no sign change). With beta the step's mean friction (step_friction) the update is
+/// that of the slip-dependent drag. Returns the factor F / (beta w) = relaxation_factor(beta dt / m).
 double exponential_update_factor(double beta, double mass, double dt);
+
+/// The friction coefficient of one step: at the slip of its start, and averaged over the step.
+struct StepFriction {
+  double initial;  // beta(|w0|) [kg/s]; initial dt / m is the step's stiffness dt / tau
+  double mean;     // (1/dt) times the integral of beta(|w(t)|) over the step [kg/s]
+};
+
+/// Integrates the drag over one step of length dt with the air velocity frozen: the slip w then
+/// keeps its direction and its magnitude s obeys m ds/dt = -beta(s) s, so that
+///   ln(s(dt) / s(0)) = -(dt / m) mean
+/// holds exactly, and the exponential update with beta = mean gives the exact slip after the step
+/// and the exact velocity change. The integral is taken along ln s with classic Runge-Kutta
+/// (fourth order): every stage lowers ln s, so the slip falls monotonically and stays positive,
+/// and the mean is a weighted mean of beta on [0, s(0)], for every dt. A beta that does not
+/// depend on s (Stokes) comes out exact; the substeps lengthen geometrically as the Newton
+/// regime's relaxation time grows with the falling slip (tau ~ 1/s). Up to dt/tau = 0.01 the
+/// midpoint rule, beta at s(0) exp(-dt/2tau), is enough (relative error about 0.2 (dt/tau)^2).
+/// beta(s) [kg/s] must be positive and finite for s in [0, slip_speed].
+template <typename Friction>
+StepFriction step_friction(const Friction& beta, double slip_speed, double mass, double dt) {
+  constexpr double midpoint_stiffness = 0.01;  // above: Runge-Kutta substeps
+  constexpr double substep_stiffness = 0.5;    // Newton-regime dt/tau of a substep
+  constexpr int max_substeps = 16;             // enough up to dt/tau = 656; beyond, longer substeps
+  const double initial = beta(slip_speed);
+  const double stiffness = initial * dt / mass;
+  if (!(slip_speed > 0.0) || !(stiffness > 0.0) || !std::isfinite(stiffness)) return {initial, initial};
+  // The midpoint's slip s(0) exp(-x/2) to x^3/48, without the exponential's cost.
+  if (stiffness <= midpoint_stiffness)
+    return {initial, beta(slip_speed * (1.0 - 0.5 * stiffness + 0.125 * stiffness * stiffness))};
+
+  // Substeps h, h g, h g^2, ... with g^n = 1 + dt/tau: in the Newton regime each one is a relaxation
+  // by the same factor 1/g of the slip.
+  const double needed = std::ceil(std::log1p(stiffness) / std::log1p(substep_stiffness));
+  const int substeps = static_cast<int>(std::min<double>(max_substeps, needed));
+  const double growth = std::pow(1.0 + stiffness, 1.0 / substeps);
+  const auto rate = [&](double log_ratio) { return beta(slip_speed * std::exp(log_ratio)) / mass; };
+  double log_ratio = 0.0;  // ln(s / s(0))
+  double elapsed = 0.0;
+  double h = dt * (growth - 1.0) / stiffness;
+  for (int i = 0; i < substeps; ++i, elapsed += h, h *= growth) {
+    if (i + 1 == substeps) h = dt - elapsed;
+    const double k1 = i == 0 ? initial / mass : rate(log_ratio);
+    const double k2 = rate(log_ratio - 0.5 * h * k1);
+    const double k3 = rate(log_ratio - 0.5 * h * k2);
+    const double k4 = rate(log_ratio - h * k3);
+    log_ratio -= h * (k1 + 2.0 * (k2 + k3) + k4) / 6.0;
+  }
+  return {initial, -log_ratio * mass / dt};
+}
 
 }  // namespace sorter::drag
 

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# sorter/nozzlebar: unit tests of its pure components (drag law, jet field, valve schedule), linked
-# from the same library as the launcher, and scene tests through the launcher.
+# sorter/nozzlebar: unit tests of its pure components (drag law and its integration over a step, jet
+# field, valve schedule), linked from the same library as the launcher, and scene tests through the
+# launcher.
 sorter_add_catch_test(test_nozzlebar_units
-  SOURCES test_drag_law.cpp test_jet_field.cpp test_valve_schedule.cpp
+  SOURCES test_drag_law.cpp test_drag_step.cpp test_jet_field.cpp test_valve_schedule.cpp
   LIBS sorter_liggghts_plugin)
 
 foreach(scene relax_sphere relax_sphere_stiff relax_clump relax_clump_stiff valve_timing parallel bad_input)
