@@ -534,11 +534,13 @@ int FixSorterNozzlebar::push_candidates(double dt_kick) {
     }
     const double slip[3] = {sample.velocity[0] - vcm[0], sample.velocity[1] - vcm[1], sample.velocity[2] - vcm[2]};
     const double speed = std::sqrt(slip[0] * slip[0] + slip[1] * slip[1] + slip[2] * slip[2]);
-    const double beta = shape->law(speed, diameter);
-    const double gain = beta * sorter::drag::exponential_update_factor(beta, mass, dt_kick);
+    // The air velocity is frozen over the kick: the exact relaxation of the slip (doc: Stability).
+    const auto friction = sorter::drag::step_friction([&](double s) { return shape->law(s, diameter); }, speed, mass,
+                                                      dt_kick);
+    const double gain = friction.mean * sorter::drag::exponential_update_factor(friction.mean, mass, dt_kick);
     const double drag[3] = {gain * slip[0], gain * slip[1], gain * slip[2]};
     ++bodies_in_field_;
-    stiffness_ = std::max(stiffness_, beta * update->dt / mass);
+    stiffness_ = std::max(stiffness_, friction.initial * update->dt / mass);
     for (int d = 0; d < 3; ++d) force_sum_[d] += drag[d];
 
     torque_free_shares(offsets_, radii_, drag, shares_, centred_);

@@ -2,7 +2,8 @@
 // fix sorter/nozzlebar: the valves of the nozzle bar. Places copies of one valve's jet field
 // along the bar, keeps each valve's open intervals (ValveActuator) and pushes the bodies inside
 // the field with the Di Felice / Hoelzer-Sommerfeld force of Pieper et al. (2018), eq. 9 to 12,
-// integrated exponentially so that stiff drag stays stable. Doc: doc/fix_sorter_nozzlebar.txt.
+// integrated over each step along the slip's exact relaxation, so that stiff drag stays stable and
+// accurate. Doc: doc/fix_sorter_nozzlebar.md.
 #ifdef FIX_CLASS
 
 FixStyle(sorter/nozzlebar,FixSorterNozzlebar)
