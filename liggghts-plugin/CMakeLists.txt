@@ -45,3 +45,7 @@ target_link_libraries(sorter-liggghts PRIVATE sorter_liggghts_plugin)
 target_link_options(sorter-liggghts PRIVATE "LINKER:--export-dynamic-symbol=_ZN9LAMMPS_NS6LAMMPS11post_createEv")
 sorter_target_warnings(sorter-liggghts)
 install(TARGETS sorter-liggghts RUNTIME DESTINATION bin)
+
+if(SORTER_BUILD_BENCHMARKS)
+  add_subdirectory(bench/drag)
+endif()
