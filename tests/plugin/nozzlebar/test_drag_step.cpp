@@ -74,7 +74,8 @@ void check_accurate(const Law& beta, double s0, double stiffness, double exact) 
 }
 
 // Monotone, bounded: 0 <= w1 <= w0 (no overshoot past the air velocity, no sign change; up to
-// rounding), and never more relaxation than beta frozen at the step's start, exp(-dt/tau).
+// rounding), and, since these laws' beta grows with the slip, never more relaxation than beta
+// frozen at the step's start gives, exp(-dt/tau).
 void check_stable(const Law& beta, double s0, double stiffness) {
   const Update u = update(beta, s0, step_for(beta, s0, stiffness));
   INFO("slip " << s0 << " dt/tau " << stiffness << ": slip ratio " << u.ratio);
