@@ -46,3 +46,7 @@ target_link_options(sorter-liggghts PRIVATE "LINKER:--export-dynamic-symbol=_ZN9
                     "LINKER:--export-dynamic-symbol=MPI_Finalize" "LINKER:--export-dynamic-symbol=MPI_Abort")
 sorter_target_warnings(sorter-liggghts)
 install(TARGETS sorter-liggghts RUNTIME DESTINATION bin)
+
+if(SORTER_BUILD_BENCHMARKS)
+  add_subdirectory(bench/drag)
+endif()
