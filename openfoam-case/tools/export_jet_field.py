@@ -438,7 +438,8 @@ def export(args):
     box_integral = np.tensordot(coverage, averages, axes=([0, 1, 2], [0, 1, 2])) * spacing ** 3
     kept_integral = (averages[mask] * coverage[mask][:, None]).sum(axis=0) * spacing ** 3
     header = ["sorter jet field written by openfoam-case/tools/export_jet_field.py",
-              "case: %s" % case, "time (iteration): %s" % time_name,
+              # the directory's name, not its path: the file is committed and read on other machines
+              "case: %s" % os.path.basename(os.path.abspath(case)), "time (iteration): %s" % time_name,
               "mesh: %s, %d cells" % (mesh_description(case), mesh.n_cells)]
     p0 = inlet_total_pressure(case, time_name)
     if p0 is not None:

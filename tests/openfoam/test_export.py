@@ -170,6 +170,8 @@ class ExportTest(unittest.TestCase):
         write_history(self.case, 400, 2e-5, lambda it: 200.0 + 50.0 * np.exp(-it / 20.0))
         jet = self.export_ok("--origin", "-0.01", "-0.006", "0", "--size", "10", "6", "6", "--flux-planes")
         self.assertTrue(any("final initial residuals: U 2e-05, p 2e-05" in c for c in jet.comments), jet.comments)
+        # The case by its directory's name, not this machine's path (the field is committed).
+        self.assertIn("case: case", jet.comments)
 
     def assert_refused(self, message, *options):
         with open(self.output, "w") as out:
