@@ -2,6 +2,7 @@
 """scripts/run-study: the chain of runs per case and seed, and its refusal of bad input."""
 import json
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -92,6 +93,39 @@ class RunStudy(unittest.TestCase):
         self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
         r = run("base", "--np", "0", "--dry-run")
         self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
+
+    def test_slurm_jobs_hold_the_chains_and_queue_crops_after_their_sources(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            jobs, results = os.path.join(tmp, "jobs"), os.path.join(tmp, "results")
+            r = run("base", "valve-10ms", "--seeds", "2", "--models", "tracking", "--results", results,
+                    "--slurm", jobs, "--slurm-time", "02:00:00")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            dry = run("base", "valve-10ms", "--seeds", "2", "--models", "tracking", "--results", results, "--dry-run")
+            # Each chain's job holds exactly its commands, in the order the dry run prints them.
+            commands = []
+            for case, seed in (("base", 1), ("base", 2), ("valve-10ms", 1), ("valve-10ms", 2)):
+                with open(os.path.join(jobs, f"{case}-seed{seed}.sbatch")) as f:
+                    text = f.read()
+                self.assertIn("#SBATCH --time=02:00:00", text)
+                self.assertIn("set -euo pipefail", text)  # a chain stops at its first failure
+                commands += [" ".join(shlex.split(line)) for line in text.splitlines() if line.startswith("/")]
+            self.assertEqual(commands, dry.stdout.splitlines())
+            # submit.sh with a stand-in for sbatch: the order, the dependencies and the report.
+            fake = os.path.join(tmp, "sbatch")
+            with open(fake, "w") as f:
+                f.write('#!/bin/sh\necho "$@" >> "$(dirname "$0")/queued"\nwc -l < "$(dirname "$0")/queued"\n')
+            os.chmod(fake, 0o755)
+            r = subprocess.run([os.path.join(jobs, "submit.sh")], capture_output=True, text=True,
+                               env=dict(os.environ, PATH=tmp + ":" + os.environ["PATH"]))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "queued")) as f:
+                queued = [line.split() for line in f.read().splitlines()]
+            self.assertEqual(queued[:4], [["--parsable", "base-seed1.sbatch"], ["--parsable", "base-seed2.sbatch"],
+                                          ["--parsable", "--dependency=afterok:1", "valve-10ms-seed1.sbatch"],
+                                          ["--parsable", "--dependency=afterok:2", "valve-10ms-seed2.sbatch"]])
+            self.assertEqual(queued[4][0].split(":")[0], "--dependency=afterany")
+            self.assertEqual(sorted(queued[4][0].split(":")[1:]), ["1", "2", "3", "4"])
+            self.assertEqual(queued[4][1], "summary.sbatch")
 
     def test_more_ranks_than_cores_are_warned_of(self):
         cores = os.cpu_count()
