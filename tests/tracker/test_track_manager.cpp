@@ -15,9 +15,11 @@ const KalmanFilter& filter() {
   return instance;
 }
 
-// Feeds one frame: each measurement is assigned to the track listed for it (-1: none).
-void step(TrackManager& manager, long frame, double time, const std::vector<Measurement>& measurements,
+// Feeds one frame: each measurement is assigned to the track listed for it (-1: none); the
+// measurements are the frame's rows in order.
+void step(TrackManager& manager, long frame, double time, std::vector<Measurement> measurements,
           const std::vector<int>& track_of_measurement, std::vector<Track>& exited) {
+  for (std::size_t m = 0; m < measurements.size(); ++m) measurements[m].row = static_cast<int>(m);
   manager.predict(time);
   std::vector<int> measurement_of_track(manager.tracks().size(), -1);
   for (std::size_t m = 0; m < measurements.size(); ++m) {

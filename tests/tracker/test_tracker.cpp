@@ -101,3 +101,30 @@ TEST_CASE("a detection beyond a camera's range is refused naming its row, the tr
   tracker.process(frame_at(1, 0.105, {Detection{-0.0445, 0.0, 1}}));
   CHECK(tracker.tracks()[0].hits == 2);
 }
+
+TEST_CASE("coincident detections are one body: one track, work bounded like a spread frame", "[tracker]") {
+  // 1000 detections at one point, moving along the belt. Before they were merged, every track
+  // gated every detection (10^6 pairs per frame, one cluster of 2000 taking ~2 s).
+  Tracker tracker{TrackerParameters{}};
+  for (long k = 0; k < 5; ++k) {
+    const double t = 0.005 * static_cast<double>(k);
+    const FrameResult& result =
+        tracker.process(frame_at(k, t, std::vector<Detection>(1000, Detection{-0.08 + 1.1 * t, 0.01, 1})));
+    INFO("frame " << k);
+    CHECK(result.merged_detections == 999);
+    REQUIRE(tracker.tracks().size() == 1);
+    CHECK(tracker.association().gated_pairs() <= 1);
+    CHECK(tracker.association().largest_cluster() <= 2);
+  }
+  CHECK(tracker.tracks()[0].hits == 5);
+  CHECK(tracker.tracks()[0].confirmed);
+  CHECK(tracker.tracks()[0].last_row == 0);  // the first of the coincident rows
+
+  // Two bodies far apart, each seen twice in shuffled rows: two tracks, each on its own row.
+  Tracker pair{TrackerParameters{}};
+  pair.process(frame_at(0, 0.0, {Detection{-0.05, 0.02, 0}, Detection{-0.08, -0.01, 1}, Detection{-0.05, 0.02, 0},
+                                 Detection{-0.08, -0.01, 1}}));
+  REQUIRE(pair.tracks().size() == 2);
+  CHECK(pair.tracks()[0].last_row == 0);
+  CHECK(pair.tracks()[1].last_row == 1);
+}

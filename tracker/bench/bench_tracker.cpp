@@ -4,6 +4,8 @@
 //                         on the same matrices in the same run; optimal costs compared
 //   frames [SECONDS]      time per frame against the number of particles in the window, 200 Hz
 //   memory [HOURS]        resident memory over a long replay-like run (parse, track, write)
+//   coincident [N]        N detections at one point against N spread over the window, frame by
+//                         frame side by side in one run (docs/tracker.md, "Numerical stability")
 // Run on a quiet machine with `nice`; quote ratios, not absolute times.
 #include <algorithm>
 #include <chrono>
@@ -183,6 +185,57 @@ int run_frames(double seconds) {
   return 0;
 }
 
+// N detections moving along the belt at 1.1 m/s: all at one point, or spread uniformly over
+// the window (-0.1 .. -0.02 m at the first frame, so none leaves it during the run).
+std::vector<sorter::exchange::Detection> moving_detections(const std::vector<std::pair<double, double>>& start,
+                                                           double t) {
+  std::vector<sorter::exchange::Detection> detections;
+  for (const auto& [x, y] : start) detections.push_back({x + 1.1 * t, y, 1, 0.0, 0.0});
+  return detections;
+}
+
+int run_coincident(int n) {
+  const double frame_rate = 200.0;
+  const int frames = 20;
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> x(-0.1, -0.02), y(-0.09, 0.09);
+  const std::vector<std::pair<double, double>> coincident(static_cast<std::size_t>(n), {-0.08, 0.01});
+  std::vector<std::pair<double, double>> spread(static_cast<std::size_t>(n));
+  for (auto& p : spread) p = {x(rng), y(rng)};
+  Tracker coincident_tracker{TrackerParameters{}}, spread_tracker{TrackerParameters{}};
+  std::vector<double> coincident_cpu, spread_cpu;
+  std::printf("# %d detections per frame, %d frames at 200 Hz, thread CPU time of Tracker::process [ms]\n", n, frames);
+  std::printf("%6s | %10s %7s %8s %7s | %10s %7s %8s %7s\n", "frame", "coinc_ms", "tracks", "pairs", "cluster",
+              "spread_ms", "tracks", "pairs", "cluster");
+  for (long k = 0; k < frames; ++k) {
+    const double t = static_cast<double>(k) / frame_rate;
+    // Alternating the two scenes frame by frame lets both see the machine in the same state.
+    const auto timed = [&](Tracker& tracker, const std::vector<std::pair<double, double>>& start) {
+      sorter::exchange::Frame frame;
+      frame.index = k;
+      frame.time = t;
+      frame.detections = moving_detections(start, t);
+      const double cpu = thread_cpu_seconds();
+      tracker.process(frame);
+      return thread_cpu_seconds() - cpu;
+    };
+    const double c = timed(coincident_tracker, coincident);
+    const double s = timed(spread_tracker, spread);
+    std::printf("%6ld | %10.3f %7zu %8zu %7d | %10.3f %7zu %8zu %7d\n", k, c * 1e3, coincident_tracker.tracks().size(),
+                coincident_tracker.association().gated_pairs(), coincident_tracker.association().largest_cluster(),
+                s * 1e3, spread_tracker.tracks().size(), spread_tracker.association().gated_pairs(),
+                spread_tracker.association().largest_cluster());
+    std::fflush(stdout);
+    if (k == 0) continue;  // frame 0 only gives births: no tracks to associate yet
+    coincident_cpu.push_back(c);
+    spread_cpu.push_back(s);
+  }
+  const double c = percentile(coincident_cpu, 0.5), s = percentile(spread_cpu, 0.5);
+  std::printf("median over frames 1..%d: coincident %.3f ms, spread %.3f ms, ratio coincident/spread %.2f\n",
+              frames - 1, c * 1e3, s * 1e3, c / s);
+  return 0;
+}
+
 long resident_kib() {
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);) {
@@ -230,10 +283,11 @@ int main(int argc, char** argv) {
     if (what == "assignment") return run_assignment(static_cast<int>(number(3)));
     if (what == "frames") return run_frames(number(5.0));
     if (what == "memory") return run_memory(number(1.0));
+    if (what == "coincident") return run_coincident(static_cast<int>(number(1000)));
   } catch (const std::exception& error) {
     std::cerr << "sorter-bench-tracker: " << error.what() << '\n';
     return 1;
   }
-  std::cerr << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS]\n";
+  std::cerr << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS] | coincident [N]\n";
   return 2;
 }

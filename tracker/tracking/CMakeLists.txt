@@ -3,6 +3,7 @@
 add_library(sorter_tracking STATIC
   src/kalman_filter.cpp
   src/assignment.cpp
+  src/coincidence.cpp
   src/association.cpp
   src/track_manager.cpp
   src/flight.cpp

@@ -57,6 +57,7 @@ void account(RunSummary& summary, const exchange::Frame& frame, const FrameResul
   summary.predictions += static_cast<long>(result.predictions.size());
   summary.commands += static_cast<long>(result.commands.size());
   summary.unpredictable_exits += result.unpredictable_exits;
+  summary.merged_detections += result.merged_detections;
 }
 
 }  // namespace
@@ -160,8 +161,8 @@ RunSummary run_replay(const DaemonOptions& options) {
 std::string describe(const RunSummary& s) {
   return std::to_string(s.frames) + " frames, " + std::to_string(s.detections) + " detections, " +
          std::to_string(s.predictions) + " predictions, " + std::to_string(s.commands) + " valve commands, " +
-         std::to_string(s.unpredictable_exits) + " exits too slow to predict, " + std::to_string(s.live_tracks_at_end) +
-         " tracks still in the window at the end";
+         std::to_string(s.unpredictable_exits) + " exits too slow to predict, " + std::to_string(s.merged_detections) +
+         " coincident detections merged, " + std::to_string(s.live_tracks_at_end) + " tracks still in the window at the end";
 }
 
 }  // namespace sorter::tracking

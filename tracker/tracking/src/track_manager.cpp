@@ -75,7 +75,7 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
       track.estimate = filter_.update(predicted_[t], innovations_[t], measurements[m].position);
       track.last_time = time;
       track.last_frame = frame;
-      track.last_row = m;
+      track.last_row = measurements[m].row;
       ++track.hits;
       track.consecutive_misses = 0;
       track.vote(measurements[m].color);
@@ -107,7 +107,7 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
         sigma2, parameters_.initial_speed_sigma_y * parameters_.initial_speed_sigma_y;
     track.last_time = time;
     track.last_frame = frame;
-    track.last_row = static_cast<int>(m);
+    track.last_row = measurements[m].row;
     track.hits = 1;
     track.confirmed = parameters_.confirm_hits <= 1;
     track.vote(measurements[m].color);

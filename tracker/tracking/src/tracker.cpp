@@ -45,19 +45,24 @@ Tracker::Tracker(const TrackerParameters& parameters)
       filter_(parameters.motion, parameters.measurement),
       association_(parameters.association),
       manager_(parameters.management, filter_),
-      valves_(parameters.valves, parameters.bar) {
+      valves_(parameters.valves, parameters.bar),
+      coincidence_(parameters.measurement.sigma * coincidence_fraction) {
   parameters_.flight.validate();
   if (!(parameters_.min_exit_speed > 0.0)) throw std::invalid_argument("minimum exit speed must be > 0");
 }
 
 const FrameResult& Tracker::process(const exchange::Frame& frame) {
   require_camera_frame(frame, last_time_);
-  measurements_.resize(frame.detections.size());
-  positions_.resize(frame.detections.size());
-  for (std::size_t m = 0; m < frame.detections.size(); ++m) {
-    const exchange::Detection& d = frame.detections[m];
-    positions_[m] << d.x, d.y;
-    measurements_[m] = {positions_[m], d.color};
+  detected_.resize(frame.detections.size());
+  for (std::size_t row = 0; row < frame.detections.size(); ++row) {
+    detected_[row] << frame.detections[row].x, frame.detections[row].y;
+  }
+  const std::vector<int>& kept = coincidence_.keep(detected_);
+  measurements_.resize(kept.size());
+  positions_.resize(kept.size());
+  for (std::size_t m = 0; m < kept.size(); ++m) {
+    positions_[m] = detected_[kept[m]];
+    measurements_[m] = {positions_[m], frame.detections[kept[m]].color, kept[m]};
   }
 
   last_time_ = frame.time;
@@ -72,6 +77,7 @@ const FrameResult& Tracker::process(const exchange::Frame& frame) {
   result_.predictions.clear();
   result_.commands.clear();
   result_.unpredictable_exits = 0;
+  result_.merged_detections = static_cast<long>(frame.detections.size() - kept.size());
   for (const Track& track : exited_) {
     const ExitState state{track.last_time, track.estimate.mean(0), track.estimate.mean(2), track.estimate.mean(1),
                           track.estimate.mean(3)};

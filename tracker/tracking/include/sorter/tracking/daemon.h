@@ -38,6 +38,7 @@ struct RunSummary {
   long predictions = 0;
   long commands = 0;
   long unpredictable_exits = 0;
+  long merged_detections = 0;
   long live_tracks_at_end = 0;
 };
 

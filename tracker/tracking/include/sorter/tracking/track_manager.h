@@ -56,6 +56,7 @@ struct Track {
 struct Measurement {
   Position position = Position::Zero();
   int color = 0;
+  int row = 0;  ///< its 0-based data line in the frame (Track::last_row)
 };
 
 /// Owns the tracks. Per frame: predict() every track to the frame time, let the association

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The predictive tracker: filter, association, track management, prediction and valve
-// scheduling, one frame at a time. Used alike by `serve` and `replay`.
+// The predictive tracker: coincident detections merged, filter, association, track management,
+// prediction and valve scheduling, one frame at a time. Used alike by `serve` and `replay`.
 #pragma once
 
 #include <optional>
@@ -11,6 +11,7 @@
 #include "sorter/exchange/frame_file.h"
 #include "sorter/exchange/nozzle_file.h"
 #include "sorter/tracking/association.h"
+#include "sorter/tracking/coincidence.h"
 #include "sorter/tracking/kalman_filter.h"
 #include "sorter/tracking/prediction.h"
 #include "sorter/tracking/track_manager.h"
@@ -44,6 +45,7 @@ struct FrameResult {
   std::vector<Prediction> predictions;             ///< tracks that left the window in this frame
   std::vector<exchange::ValveCommand> commands;    ///< valve commands decided on this frame
   long unpredictable_exits = 0;                    ///< confirmed exits slower than min_exit_speed
+  long merged_detections = 0;                      ///< detections dropped as coincident with a kept one
 };
 
 /// A frame the tracker cannot take: its time does not advance or is not a camera's, or a
@@ -62,6 +64,12 @@ private:
 
 class Tracker {
 public:
+  /// Detections closer than this fraction of --measurement-sigma (0.3 µm by default, three times
+  /// the 0.1 µm the protocol's writer resolves) are one point up to rounding: one body reported
+  /// twice. Random or real crowds never come that close; the filter could not tell such copies
+  /// apart anyway (squared Mahalanobis distance <= 1e-6, S being >= sigma^2).
+  static constexpr double coincidence_fraction = 1e-3;
+
   explicit Tracker(const TrackerParameters& parameters);
   Tracker(const Tracker&) = delete;  // the manager refers to the filter
   Tracker& operator=(const Tracker&) = delete;
@@ -82,7 +90,9 @@ private:
   GlobalNearestNeighbour association_;
   TrackManager manager_;
   ValveScheduler valves_;
+  CoincidenceMerger coincidence_;
   std::optional<double> last_time_;
+  std::vector<Position> detected_;  ///< every detection of the frame, by row
   std::vector<Measurement> measurements_;
   std::vector<Position> positions_;
   std::vector<Track> exited_;
