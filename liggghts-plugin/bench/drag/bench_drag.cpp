@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "drag_law.h"
+#include "drag_reference.h"
 
 using namespace sorter::drag;
 
@@ -27,21 +28,6 @@ constexpr double diameter = 0.004;
 constexpr double mass = 50.0 * pi / 6.0 * diameter * diameter * diameter;  // a foam bead
 
 using Law = std::function<double(double)>;
-
-// The slip ratio s(dt)/s(0) of m ds/dt = -beta(s) s by classic Runge-Kutta on s itself (not on
-// ln s, as step_friction does), with substeps of dt/tau below 1/400: the reference.
-double reference_ratio(const Law& beta, double s0, double dt) {
-  const double stiffness = beta(s0) * dt / mass;
-  const int n = 400 * static_cast<int>(std::ceil(stiffness)) + 400;
-  const double h = dt / n;
-  const auto rate = [&](double s) { return -beta(s) * s / mass; };
-  double s = s0;
-  for (int i = 0; i < n; ++i) {
-    const double k1 = rate(s), k2 = rate(s + 0.5 * h * k1), k3 = rate(s + 0.5 * h * k2), k4 = rate(s + h * k3);
-    s += h * (k1 + 2.0 * (k2 + k3) + k4) / 6.0;
-  }
-  return s / s0;
-}
 
 // The slip ratio w1 / w0 after one exponential update with the friction coefficient beta; the
 // velocity change is w0 (1 - w1 / w0). (LIGGGHTS adds F dt / m to the velocity, which leaves an
@@ -77,7 +63,7 @@ void accuracy() {
         for (double re : regime.reynolds) {
           const double s0 = re * air.viscosity / (body.voidfraction * air.density * diameter);
           const double dt = x * mass / beta(s0);
-          const double exact = reference_ratio(beta, s0, dt);
+          const double exact = reference::slip_ratio(beta, mass, s0, dt);
           const double ratios[2] = {update_ratio(beta(s0), dt), update_ratio(step_friction(beta, s0, mass, dt).mean, dt)};
           for (int k = 0; k < 2; ++k) {
             const double error = std::abs(ratios[k] - exact);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "drag_law.h"
+#include "drag_reference.h"
 
 using namespace sorter::drag;
 
@@ -48,19 +49,6 @@ Update update(const Law& beta, double slip, double dt) {
   const StepFriction friction = step_friction(beta, slip, mass, dt);
   const double gain = friction.mean * exponential_update_factor(friction.mean, mass, dt);
   return {friction.initial, 1.0 - gain * dt / mass};
-}
-
-// s(dt) / s(0) for m ds/dt = -beta(s) s by classic Runge-Kutta on s.
-double reference_ratio(const Law& beta, double s0, double dt) {
-  const int n = 400 * static_cast<int>(std::ceil(beta(s0) * dt / mass)) + 400;
-  const double h = dt / n;
-  const auto rate = [&](double s) { return -beta(s) * s / mass; };
-  double s = s0;
-  for (int i = 0; i < n; ++i) {
-    const double k1 = rate(s), k2 = rate(s + 0.5 * h * k1), k3 = rate(s + 0.5 * h * k2), k4 = rate(s + h * k3);
-    s += h * (k1 + 2.0 * (k2 + k3) + k4) / 6.0;
-  }
-  return s / s0;
 }
 
 // dt for a given dt/tau at the slip s0, tau = m / beta(s0).
@@ -102,8 +90,8 @@ TEST_CASE("The reference integration reproduces the Newton and Stokes closed for
   const Law stokes = [](double) { return 2e-6; };
   for (double x : {0.01, 1.0, 10.0, 100.0}) {
     INFO("dt/tau " << x);
-    CHECK(reference_ratio(newton, 2.0, step_for(newton, 2.0, x)) == Approx(1.0 / (1.0 + x)).epsilon(1e-10));
-    CHECK(reference_ratio(stokes, 2.0, step_for(stokes, 2.0, x)) == Approx(std::exp(-x)).epsilon(1e-10));
+    CHECK(reference::slip_ratio(newton, mass, 2.0, step_for(newton, 2.0, x)) == Approx(1.0 / (1.0 + x)).epsilon(1e-10));
+    CHECK(reference::slip_ratio(stokes, mass, 2.0, step_for(stokes, 2.0, x)) == Approx(std::exp(-x)).epsilon(1e-10));
   }
 }
 
@@ -137,7 +125,8 @@ TEST_CASE("Step drag, Hoelzer-Sommerfeld law: Stokes, intermediate and Newton re
     for (double re : {1e-3, 1.0, 30.0, 300.0, 3000.0, 1e4, 1e5}) {
       const double s0 = slip_at(re, body.voidfraction);
       INFO("phi " << body.phi << " phi_perp " << body.phi_perp << " eps " << body.voidfraction << " Re " << re);
-      for (double x : accurate_stiffness) check_accurate(beta, s0, x, reference_ratio(beta, s0, step_for(beta, s0, x)));
+      for (double x : accurate_stiffness)
+        check_accurate(beta, s0, x, reference::slip_ratio(beta, mass, s0, step_for(beta, s0, x)));
       for (double x : stable_stiffness) check_stable(beta, s0, x);
     }
   }
