@@ -82,10 +82,19 @@ TEST_CASE("@FILE stands for the options written in it", "[options]") {
     std::ofstream out(path);
     out << "# a scene's flight\n--aim-z -0.02   --jet-dir-x 0.5 # tilted\n\n--jet-dir-z 0.866\n";
   }
-  const DaemonOptions o = parse_command_line({"replay", "d", "@" + path, "--jet-dir-x", "0.4"});
+  const DaemonOptions o = parse_command_line({"replay", "d", "@" + path, "--jet-dir-x", "5e-1", "--duration", "0.01"});
   CHECK(o.tracker.flight.jets.z == -0.02);
-  CHECK(o.tracker.flight.jets.dir_x == 0.4);  // a later option wins
+  CHECK(o.tracker.flight.jets.dir_x == 0.5);  // the same value, spelled otherwise
   CHECK(o.tracker.flight.jets.dir_z == 0.866);
+  CHECK(o.tracker.valves.duration == 0.01);
+  // The scene's settings cannot be overridden by accident: another value is a contradiction,
+  // named with the file and line it came from; repeats on the command line itself: last wins.
+  CHECK_THROWS_WITH(parse_command_line({"replay", "d", "@" + path, "--jet-dir-x", "0.4"}),
+                    Catch::Contains("option --jet-dir-x 0.4 (the command line) contradicts --jet-dir-x 0.5 (" +
+                                    path + ":2)"));
+  CHECK_THROWS_AS(parse_command_line({"replay", "d", "--aim-z=-0.03", "@" + path}), UsageError);
+  CHECK(parse_command_line({"replay", "d", "--duration", "0.01", "--duration", "0.02"}).tracker.valves.duration ==
+        0.02);
   CHECK_THROWS_WITH(parse_command_line({"replay", "d", "@no-such-file.args"}),
                     Catch::Contains("no-such-file.args") && Catch::Contains("cannot open"));
   {

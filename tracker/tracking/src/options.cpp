@@ -2,8 +2,10 @@
 #include "sorter/tracking/options.h"
 
 #include <charconv>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -218,11 +220,18 @@ void check_geometry(const TrackerParameters& p) {
 
 // The arguments with every @FILE replaced by the words of FILE: whitespace-separated, '#' to
 // the end of a line a comment (scripts/make-geometry writes the scene's flight this way).
-std::vector<std::string> expand_argument_files(const std::vector<std::string>& arguments) {
-  std::vector<std::string> expanded;
+// A word of the command line, and where it was written: "FILE:LINE" for one read from an
+// @FILE, empty for one given on the command line itself.
+struct Argument {
+  std::string word;
+  std::string origin;
+};
+
+std::vector<Argument> expand_argument_files(const std::vector<std::string>& arguments) {
+  std::vector<Argument> expanded;
   for (const std::string& argument : arguments) {
     if (argument.size() < 2 || argument[0] != '@') {
-      expanded.push_back(argument);
+      expanded.push_back({argument, ""});
       continue;
     }
     const std::string path = argument.substr(1);
@@ -233,7 +242,7 @@ std::vector<std::string> expand_argument_files(const std::vector<std::string>& a
       std::istringstream words(line.substr(0, line.find('#')));
       for (std::string word; words >> word;) {
         if (word[0] == '@') throw UsageError(path + ":" + std::to_string(number) + ": an argument file cannot name another ('" + word + "')");
-        expanded.push_back(word);
+        expanded.push_back({word, path + ":" + std::to_string(number)});
       }
     }
     if (in.bad()) throw UsageError("argument file " + path + ": read error");
@@ -267,7 +276,8 @@ std::string usage_text() {
          "(--y-max - --y-min) / --nozzles.\n"
          "\n--miss-cost and --birth-cost default to half the gate, so any gated pair is preferred\n"
          "to a miss plus a birth. @FILE stands for the options written in FILE (whitespace-separated,\n"
-         "# starts a comment), e.g. the tracker.args that scripts/make-geometry writes for a scene.\n"
+         "# starts a comment), e.g. the tracker.args that scripts/make-geometry writes for a scene;\n"
+         "an option of such a file given again with another value is refused (exit status 2).\n"
          "The valves are timed for each body's crossing of the plane that holds the jets' axes: it\n"
          "rides the belt at its filtered velocity to --belt-end-x, then falls freely from --release-z\n"
          "(docs/separation.md); with vertical jets (the default) that is the plane x = --bar-x.\n"
@@ -277,13 +287,25 @@ std::string usage_text() {
   return out.str();
 }
 
+// Whether two spellings of an option's value say the same (0.075 and 7.5e-2 do).
+bool same_value(const std::string& a, const std::string& b) {
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+  const bool numbers = !a.empty() && !b.empty() && *end_a == '\0' && *end_b == '\0';
+  return numbers ? x == y : a == b;
+}
+
 DaemonOptions parse_command_line(const std::vector<std::string>& given) {
-  const std::vector<std::string> arguments = expand_argument_files(given);
+  const std::vector<Argument> arguments = expand_argument_files(given);
   DaemonOptions options;
   bool miss_given = false, birth_given = false;
   std::vector<std::string> positional;
+  // An option of a settings file (@FILE) given again with another value: a contradiction, not
+  // an override (the scene's geometry would silently lose). Repeats on the command line: last wins.
+  std::map<std::string, Argument> first_value;
   for (std::size_t k = 0; k < arguments.size(); ++k) {
-    const std::string& argument = arguments[k];
+    const std::string& argument = arguments[k].word;
     if (argument == "--help" || argument == "-h") {
       options.mode = Mode::help;
       return options;
@@ -297,16 +319,26 @@ DaemonOptions parse_command_line(const std::vector<std::string>& given) {
     const OptionSpec* spec = find_option(name);
     if (!spec) throw UsageError("unknown option " + name + " (see sorter-tracker --help)");
     std::string value;
+    const std::string& origin = arguments[k].origin;
     if (spec->value_name) {
       if (equals != std::string::npos) {
         value = argument.substr(equals + 1);
       } else if (k + 1 < arguments.size()) {
-        value = arguments[++k];
+        value = arguments[++k].word;
       } else {
         throw UsageError("option " + name + " needs a value " + spec->value_name);
       }
     } else if (equals != std::string::npos) {
       throw UsageError("option " + name + " takes no value");
+    }
+    const auto earlier = first_value.find(name);
+    if (earlier == first_value.end()) {
+      first_value.emplace(name, Argument{value, origin});
+    } else if ((!earlier->second.origin.empty() || !origin.empty()) && !same_value(earlier->second.word, value)) {
+      const auto where = [](const std::string& at) { return at.empty() ? std::string("the command line") : at; };
+      throw UsageError("option " + name + " " + value + " (" + where(origin) + ") contradicts " + name + " " +
+                       earlier->second.word + " (" + where(earlier->second.origin) +
+                       "): a settings file's option cannot be given again with another value");
     }
     spec->apply(options, value);
     miss_given |= name == "--miss-cost";
