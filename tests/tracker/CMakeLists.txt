@@ -22,6 +22,13 @@ sorter_add_catch_test(test_tracker_belt_scene SOURCES test_belt_scene.cpp LIBS s
 add_test(NAME sorter_tracker_help COMMAND sorter-tracker --help)
 set_tests_properties(sorter_tracker_help PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "--window-x-max M.*\\[0\\].*--duration S.*\\[0.005\\]")
+if(TARGET sorter-bench-tracker)
+  # The benchmark answers --help with its usage and exit status 0, as every program here does.
+  add_test(NAME sorter_bench_tracker_help
+           COMMAND sh -c "\"$0\" --help | grep -q 'usage: sorter-bench-tracker' && \"$0\" --help > /dev/null"
+                   $<TARGET_FILE:sorter-bench-tracker>)
+  set_tests_properties(sorter_bench_tracker_help PROPERTIES LABELS unit)
+endif()
 add_test(NAME sorter_tracker_bad_option COMMAND sorter-tracker replay . --bar-y 1)
 set_tests_properties(sorter_tracker_bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME sorter_tracker_missing_directory COMMAND sorter-tracker replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-frames)

@@ -288,6 +288,9 @@ int main(int argc, char** argv) {
     std::cerr << "sorter-bench-tracker: " << error.what() << '\n';
     return 1;
   }
-  std::cerr << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS] | coincident [N]\n";
-  return 2;
+  const bool asked = what == "--help" || what == "-h";
+  (asked ? std::cout : std::cerr)
+      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS] | coincident [N]\n"
+         "(docs/benchmarks.md, \"Tracker\", says what each measures)\n";
+  return asked ? 0 : 2;
 }
