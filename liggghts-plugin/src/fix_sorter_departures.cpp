@@ -4,7 +4,9 @@
 #include "departure_record.h"
 #include "fix_args.h"
 #include "gather_rows.h"
+#include "hand_over.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_multisphere.h"
@@ -14,6 +16,8 @@
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -23,11 +27,14 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/departures";
+constexpr const char *kContactsHeader = "id,other_id,step,t";
+constexpr int kContactRowWidth = 4;
 }  // namespace
 
-FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) : Fix(lammps, narg, arg) {
+FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
+    : Fix(lammps, narg, arg), bodies_(lammps) {
   FixArgs args(lmp, kStyle, narg, arg);
-  std::string filename;
+  std::string filename, contacts_name;
   int iarg = 3;
   args.require(iarg, "the plane", "x X");
   if (!args.is(iarg, "x")) args.fail((std::string("expects the plane 'x X', got '") + arg[iarg] + "'").c_str());
@@ -40,6 +47,14 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) :
     } else if (args.is(iarg, "flush")) {
       flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
+    } else if (args.is(iarg, "hold_max")) {
+      hold_max_ = args.number(iarg + 1, "hold_max");
+      if (!(hold_max_ >= 0.0) || !std::isfinite(hold_max_))
+        args.fail(("hold_max expects a time >= 0, got '" + std::string(arg[iarg + 1]) + "'").c_str());
+      iarg += 2;
+    } else if (args.is(iarg, "contacts")) {
+      contacts_name = args.text(iarg + 1, "contacts", "a file name");
+      iarg += 2;
     } else if (args.is(iarg, "reject_types")) {
       iarg = colours_.parse(lmp, kStyle, narg, arg, iarg);
     } else {
@@ -48,9 +63,13 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg) :
   }
   if (filename.empty()) args.fail("expects the keyword 'file FILE'");
   scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
   global_freq = 1;
   extscalar = 1;
+  extvector = 1;
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kDepartureHeader);
+  if (!contacts_name.empty()) contacts_file_ = std::make_unique<RootCsvFile>(lmp, kStyle, contacts_name, kContactsHeader);
   keep_records(this);
 }
 
@@ -65,20 +84,23 @@ void FixSorterDepartures::init() {
   multisphere_ = dynamic_cast<FixMultisphere *>(modify->find_fix_style("multisphere", 0));
   if (!multisphere_)
     error->all(FLERR, "Fix sorter/departures: records multi-sphere bodies; this scene has no fix multisphere");
+  bodies_.init();
+  hold_max_steps_ = static_cast<long>(std::ceil(hold_max_ / update->dt - 1e-9));
 }
 
 // Right after the position update of the step: x at t, v and angmom at t - dt/2, the quaternion
-// at t. The step began at x - dt v, so a body departs in the step that takes its centre across.
+// at t, of every body that is due (its centre past the plane, not departed). Whether it departs
+// in this step is decided at its end, when the ghost spheres are at t too (hand_over_step).
 void FixSorterDepartures::post_integrate() {
   Multisphere &ms = multisphere_->data();
   ScalarContainer<int> *clump_types = ms.prop().getElementProperty<ScalarContainer<int>>("clumptype");
-  const double dt = update->dt;
+  due_rows_.clear();
   for (int ib = 0; ib < ms.n_body(); ++ib) {
     Departure d{};
     ms.xcm(d.x, ib);
-    ms.vcm(d.v, ib);
-    if (!(d.x[0] >= plane_x_ && d.x[0] - dt * d.v[0] < plane_x_)) continue;
     d.id = ms.tag(ib);
+    if (!(d.x[0] >= plane_x_) || departed_tags_.count(d.id)) continue;
+    ms.vcm(d.v, ib);
     d.step = update->ntimestep;
     d.t = update->get_cur_time();
     d.clump_type = clump_types ? (*clump_types)(ib) : 0;
@@ -88,13 +110,83 @@ void FixSorterDepartures::post_integrate() {
     ms.omega(d.omega, ib);
     ms.angmom(d.angmom, ib);
     ms.quat(d.quat, ib);
-    rows_.resize(rows_.size() + kDepartureRowWidth);
-    departure_to_row(d, &rows_[rows_.size() - kDepartureRowWidth]);
+    due_rows_.resize(due_rows_.size() + kDepartureRowWidth);
+    departure_to_row(d, &due_rows_[due_rows_.size() - kDepartureRowWidth]);
   }
 }
 
 void FixSorterDepartures::end_of_step() {
+  hand_over_step();
   if (update->ntimestep % flush_every_ == 0) flush();
+}
+
+// Collective. Gathers every body that a due or departed body can touch (their boxes reach each
+// other across the plane) to every rank, which all take the same decision (hand_over.h). Most
+// steps nothing is near the plane, and two reductions settle that.
+void FixSorterDepartures::hand_over_step() {
+  bodies_.update(true);
+  const auto departed = [&](long tag) { return departed_tags_.count(tag) != 0; };
+  double front = -1e300;  // the foremost sphere of the bodies not departed
+  for (const BodyState &b : bodies_.bodies())
+    if (b.clump && !departed(b.tag)) front = std::max(front, b.hi[0]);
+  MPI_Allreduce(MPI_IN_PLACE, &front, 1, MPI_DOUBLE, MPI_MAX, world);
+  double rear = 1e300;  // the hindmost sphere of the due bodies and of the departed ones within reach
+  for (const BodyState &b : bodies_.bodies())
+    if (b.clump && (departed(b.tag) ? b.lo[0] <= front : b.x[0] >= plane_x_)) rear = std::min(rear, b.lo[0]);
+  MPI_Allreduce(MPI_IN_PLACE, &rear, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (rear > front) return;  // no body due, none departed within reach of one that is not
+
+  // The due bodies are those whose state post_integrate took (a body inserted past the plane later
+  // in the step is due in the next); their owners may have changed since.
+  const std::vector<double> due_states = gather_rows_everywhere(world, due_rows_);
+  std::unordered_set<long> due;
+  for (std::size_t r = 0; r < due_states.size(); r += kDepartureRowWidth) due.insert(static_cast<long>(due_states[r]));
+
+  const long step = update->ntimestep;
+  const double *radius = atom->radius;
+  std::vector<double> mine;
+  for (int i = 0; i < bodies_.size(); ++i) {
+    const BodyState &b = bodies_[i];
+    if (!b.clump || (departed(b.tag) ? b.lo[0] > front : b.hi[0] < rear)) continue;
+    HandOverBody body{b.tag, departed(b.tag), due.count(b.tag) != 0, false, {}};
+    const auto held = held_since_.find(b.tag);
+    body.must_go = hold_max_steps_ == 0 || (held != held_since_.end() && step - held->second >= hold_max_steps_);
+    for (const int *s = bodies_.spheres_begin(i); s != bodies_.spheres_end(i); ++s) {
+      const double *x = atom->x[*s];
+      body.spheres.push_back(HandOverSphere{{x[0], x[1], x[2]}, radius ? radius[*s] : 0.0});
+    }
+    append_hand_over_body(body, mine);
+  }
+  const HandOverResult result = hand_over(read_hand_over_bodies(gather_rows_everywhere(world, mine)));
+
+  if (comm->me == 0 && !result.depart.empty()) {
+    const std::unordered_set<long> going(result.depart.begin(), result.depart.end());
+    for (std::size_t r = 0; r < due_states.size(); r += kDepartureRowWidth)
+      if (going.count(static_cast<long>(due_states[r])))
+        rows_.insert(rows_.end(), due_states.begin() + static_cast<long>(r),
+                     due_states.begin() + static_cast<long>(r + kDepartureRowWidth));
+  }
+  for (long tag : result.depart) {
+    departed_tags_.insert(tag);
+    const auto held = held_since_.find(tag);
+    if (held == held_since_.end()) continue;
+    ++held_bodies_;
+    longest_hold_ = std::max(longest_hold_, step - held->second);
+    held_since_.erase(held);
+  }
+  for (long tag : result.held) held_since_.emplace(tag, step);
+  for (const auto &pair : result.late_contacts) {
+    if (!late_pairs_.insert(pair).second) continue;
+    late_bodies_.insert(pair.first);
+    contact_rows_.insert(contact_rows_.end(), {static_cast<double>(pair.first), static_cast<double>(pair.second),
+                                               static_cast<double>(step), update->get_cur_time()});
+    if (comm->me == 0)
+      error->warning(FLERR, ("Fix sorter/departures: body " + std::to_string(pair.first) +
+                             " is touched by body " + std::to_string(pair.second) +
+                             ", which has not departed, at step " + std::to_string(step) +
+                             ": a flight stage cannot reproduce that contact")
+                                .c_str());
+  }
 }
 
 void FixSorterDepartures::post_run() { flush(); }
@@ -102,19 +194,26 @@ void FixSorterDepartures::post_run() { flush(); }
 void FixSorterDepartures::write_held_records(bool all_ranks) {
   if (all_ranks) flush();
   file_->mark_ended_early(all_ranks);
+  if (contacts_file_) contacts_file_->mark_ended_early(all_ranks);
 }
 
+// Rank 0 holds every row (hand_over_step gathers them there).
 void FixSorterDepartures::flush() {
-  std::vector<double> all = gather_rows(world, rows_);
-  rows_.clear();
-  sort_rows(all, kDepartureRowWidth, {1, 0});  // step, id
-  for (std::size_t r = 0; r < all.size(); r += kDepartureRowWidth) {
-    const Departure d = departure_from_row(&all[r]);
-    if (!written_.insert(d.id).second) continue;  // back over the plane and out again: departs once
+  sort_rows(rows_, kDepartureRowWidth, {1, 0});  // step, id
+  for (std::size_t r = 0; r < rows_.size(); r += kDepartureRowWidth) {
+    const Departure d = departure_from_row(&rows_[r]);
+    if (!written_.insert(d.id).second) continue;
     file_->print("%s", departure_line(d).c_str());
     departed_ += 1.0;
   }
+  rows_.clear();
   file_->flush();
+  if (!contacts_file_) return;
+  for (std::size_t r = 0; r < contact_rows_.size(); r += kContactRowWidth)
+    contacts_file_->print("%.0f,%.0f,%.0f,%.17g\n", contact_rows_[r], contact_rows_[r + 1], contact_rows_[r + 2],
+                          contact_rows_[r + 3]);
+  contact_rows_.clear();
+  contacts_file_->flush();
 }
 
 // Bodies departed so far (written at the last flush).
@@ -122,6 +221,17 @@ double FixSorterDepartures::compute_scalar() {
   double total = departed_;
   MPI_Bcast(&total, 1, MPI_DOUBLE, 0, world);
   return total;
+}
+
+// f_ID[1] bodies departed, [2] of them held back by a contact first, [3] bodies touched after
+// departing by one that had not, [4] the longest hold [steps].
+double FixSorterDepartures::compute_vector(int n) {
+  switch (n) {
+    case 0: return compute_scalar();
+    case 1: return static_cast<double>(held_bodies_);
+    case 2: return static_cast<double>(late_bodies_.size());
+    default: return static_cast<double>(longest_hold_);
+  }
 }
 
 }  // namespace LAMMPS_NS

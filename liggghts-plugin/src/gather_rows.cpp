@@ -20,6 +20,19 @@ std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &local
   return all;
 }
 
+std::vector<double> gather_rows_everywhere(MPI_Comm world, const std::vector<double> &local) {
+  int nprocs = 1;
+  MPI_Comm_size(world, &nprocs);
+  const int count = static_cast<int>(local.size());
+  std::vector<int> counts(static_cast<std::size_t>(nprocs));
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  std::vector<int> displs(counts.size(), 0);
+  for (std::size_t p = 1; p < counts.size(); ++p) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(static_cast<std::size_t>(std::accumulate(counts.begin(), counts.end(), 0)));
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, world);
+  return all;
+}
+
 std::string broadcast_text(MPI_Comm world, const std::string &text) {
   int length = static_cast<int>(text.size());
   MPI_Bcast(&length, 1, MPI_INT, 0, world);

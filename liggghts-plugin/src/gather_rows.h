@@ -15,6 +15,9 @@ namespace LAMMPS_NS {
 // on rank 0 (rank 0's first, then rank 1's, ...) and an empty vector elsewhere.
 std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &local);
 
+// Collective. As gather_rows, but every rank gets all rows, in the same order.
+std::vector<double> gather_rows_everywhere(MPI_Comm world, const std::vector<double> &local);
+
 // Collective: rank 0's `text` on every rank (e.g. an error message only rank 0 could form).
 std::string broadcast_text(MPI_Comm world, const std::string &text);
 

@@ -9,6 +9,11 @@ stages     every body that passed x = 0.01 in the belt stage is released once in
            release (within 1e-9 m): it entered in its recorded orientation and spin (the bodies
            leave the belt spinning at tens of rad/s in random orientations, so a wrong orientation or
            spin would move spheres by millimetres). With --np 2: the same files as on one rank.
+contacts   bodies that touch at the departure plane (in.contacts): one pushed across it by the next is
+           held back until they part, and its flight stage is then the first stage's to 1e-9, as is a
+           free body's; a body that the next one catches after it departed is listed in the contacts
+           file (and its flight stage does differ); with hold_max 0 the pushed body departs as it
+           crosses and its contact is listed too. With --np 2: the same files as on one rank.
 bad_input  wrong arguments and records stop with an error that names the style, file and line"""
 import math
 import os
@@ -97,6 +102,93 @@ def check_example(args):
             args, EXAMPLE, "in.release", "np1", files=("belt.stl",))[0])
 
 
+# in.contacts' bodies at step 100, (x, y, vx): 1 ahead of 2, which closes in and pushes it across
+# x = 0; 3 past the plane, caught by the faster 4 while 4 is still behind it; 5 alone.
+CONTACT_BODIES = {1: (-0.0002, 0.0, 0.3), 2: (-0.0043, 0.0, 0.5), 3: (0.0005, 0.015, 0.1), 4: (-0.0038, 0.015, 1.0),
+                  5: (-0.001, -0.015, 0.5)}
+
+
+def contact_run(args, name, stage, record=None, np=1, hold_max=None):
+    variables = {"stage": stage}
+    if record:
+        variables["record"] = record
+    if hold_max is not None:
+        variables["hold_max"] = hold_max
+    return sr.run_scene(args, HERE, "in.contacts", name, np=np, variables=variables)[0]
+
+
+def contact_record(args):
+    """The bodies of CONTACT_BODIES as a departure record, with the template's mass from a probe run."""
+    probe = sr.read_csv(os.path.join(contact_run(args, "probe", 0), "departures.csv"))[0]
+    with open(os.path.join(args.workdir, "bodies.csv"), "w") as f:
+        f.write(GOOD)
+        for body, (x, y, vx) in CONTACT_BODIES.items():
+            f.write("%d,100,0.001,%d,%d,0,%s,%r,%r,0,%r,0,0,0,0,0,0,0,0,1,0,0,0\n" %
+                    (body, probe["clump_type"], probe["type"], repr(probe["mass"]), x, y, vx))
+    return os.path.join(args.workdir, "bodies.csv")
+
+
+def source_ids(run_dir):
+    """{body tag of the run: its id in the record it released} (tags depend on the ranks)."""
+    return {int(r["id"]): int(r["source_id"]) for r in sr.read_csv(os.path.join(run_dir, "release.csv"))}
+
+
+def by_source(run_dir, name):
+    source = source_ids(run_dir)
+    return {source[int(r["id"])]: r for r in sr.read_csv(os.path.join(run_dir, name)) if r["direction"] == 1}
+
+
+def departures_and_contacts(run_dir):
+    """The run's departures by record id, and its late contacts as pairs of record ids."""
+    source = source_ids(run_dir)
+    departures = {source[int(r["id"])]: r for r in sr.read_csv(os.path.join(run_dir, "departures.csv"))}
+    contacts = sorted((source[int(r["id"])], source[int(r["other_id"])])
+                      for r in sr.read_csv(os.path.join(run_dir, "contacts.csv")))
+    return departures, contacts
+
+
+def check_contacts(args):
+    record = contact_record(args)
+    first = contact_run(args, "np%d" % args.np, 1, record, np=args.np)
+    departures, contacts = departures_and_contacts(first)
+    sr.check(sorted(departures) == [1, 2, 3, 4, 5], "departed: %s" % sorted(departures))
+    pushed = departures[1]
+    sr.check(pushed["x"] > 2 * pushed["vx"] * 1e-5 and departures[2]["step"] > pushed["step"],
+             "body 1 departed at x = %.3g m, step %d (body 2 at step %d): it was not held while 2 pushed it" %
+             (pushed["x"], pushed["step"], departures[2]["step"]))
+    sr.check(contacts == [(3, 4)], "late contacts %s, expected [(3, 4)]" % contacts)
+
+    second = contact_run(args, "second%d" % args.np, 2, os.path.join(first, "departures.csv"))
+    to_record = source_ids(first)
+    belt = by_source(first, "first-crossings.csv")
+    flight = {to_record[tag]: r for tag, r in by_source(second, "second-crossings.csv").items()}
+    sr.check(sorted(belt) == [1, 2, 3, 4, 5] and {1, 2, 5} <= set(flight),
+             "bodies crossing x = 0.02: %s in the first stage, %s in the second" % (sorted(belt), sorted(flight)))
+    for body in (1, 2, 5):
+        for column in ("t", "y", "z", "vx", "vy", "vz"):
+            sr.check(abs(flight[body][column] - belt[body][column]) <= TOLERANCE, "body %d at x = 0.02: %s %.12g in "
+                     "the second stage, %.12g in the first" % (body, column, flight[body][column], belt[body][column]))
+    sr.check(3 not in flight or abs(flight[3]["t"] - belt[3]["t"]) > 1e-6,
+             "body 3's flight is the first stage's although body 4 hit it")
+
+    crossing = contact_run(args, "hold0-np%d" % args.np, 1, record, np=args.np, hold_max=0)
+    crossing_departures, listed = departures_and_contacts(crossing)
+    at_once = crossing_departures[1]
+    sr.check(at_once["x"] <= at_once["vx"] * 1e-5 and listed == [(1, 2), (3, 4)],
+             "hold_max 0: body 1 departed at x = %.3g m, late contacts %s" % (at_once["x"], listed))
+    print("body 1 held %d steps while body 2 pushed it; bodies 1, 2, 5 cross x = 0.02 in the second stage as in the "
+          "first; late contact %s listed" % (pushed["step"] - at_once["step"], contacts))
+    if args.np > 1:  # the same records as on one rank, up to the body tags, which depend on the ranks
+        serial = args.serial_dir or contact_run(args, "np1", 1, record)
+        without_tags = lambda rows: {k: {c: v for c, v in r.items() if c != "id"} for k, r in rows.items()}
+        serial_departures, serial_contacts = departures_and_contacts(serial)
+        sr.check(without_tags(serial_departures) == without_tags(departures) and serial_contacts == contacts,
+                 "departures or contacts differ between np1 and np%d" % args.np)
+        sr.check(without_tags(by_source(serial, "first-crossings.csv")) == without_tags(belt),
+                 "crossings differ between np1 and np%d" % args.np)
+        print("np1 and np%d: the same departures, contacts and crossings" % args.np)
+
+
 GOOD = ("id,step,t,clump_type,type,color,mass,x,y,z,vx,vy,vz,omegax,omegay,omegaz,angmomx,angmomy,angmomz,"
         "quatw,quati,quatj,quatk\n")
 ROW = "%d,%d,%s,1,2,1,7.1488329999999986e-05,0.01,0,0,1,0,0,0,0,0,0,0,0,1,0,0,0\n"
@@ -143,4 +235,4 @@ def check_bad_input(args):
 
 
 if __name__ == "__main__":
-    sr.run_scenes(__doc__, {"stages": check_example, "bad_input": check_bad_input})
+    sr.run_scenes(__doc__, {"stages": check_example, "contacts": check_contacts, "bad_input": check_bad_input})
