@@ -52,6 +52,11 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
       if (!(hold_max_ >= 0.0) || !std::isfinite(hold_max_))
         args.fail(("hold_max expects a time >= 0, got '" + std::string(arg[iarg + 1]) + "'").c_str());
       iarg += 2;
+    } else if (args.is(iarg, "settle")) {
+      settle_ = args.number(iarg + 1, "settle");
+      if (!(settle_ >= 0.0) || !std::isfinite(settle_))
+        args.fail(("settle expects a time >= 0, got '" + std::string(arg[iarg + 1]) + "'").c_str());
+      iarg += 2;
     } else if (args.is(iarg, "contacts")) {
       contacts_name = args.text(iarg + 1, "contacts", "a file name");
       iarg += 2;
@@ -64,7 +69,7 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
   if (filename.empty()) args.fail("expects the keyword 'file FILE'");
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extscalar = 1;
   extvector = 1;
@@ -75,6 +80,7 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
 
 FixSorterDepartures::~FixSorterDepartures() {
   forget_records(this);
+  settle_all();
   flush();
 }
 
@@ -86,6 +92,7 @@ void FixSorterDepartures::init() {
     error->all(FLERR, "Fix sorter/departures: records multi-sphere bodies; this scene has no fix multisphere");
   bodies_.init();
   hold_max_steps_ = static_cast<long>(std::ceil(hold_max_ / update->dt - 1e-9));
+  settle_steps_ = static_cast<long>(std::ceil(settle_ / update->dt - 1e-9));
 }
 
 // Right after the position update of the step: x at t, v and angmom at t - dt/2, the quaternion
@@ -120,21 +127,22 @@ void FixSorterDepartures::end_of_step() {
   if (update->ntimestep % flush_every_ == 0) flush();
 }
 
-// Collective. Gathers every body that a due or departed body can touch (their boxes reach each
-// other across the plane) to every rank, which all take the same decision (hand_over.h). Most
-// steps nothing is near the plane, and two reductions settle that.
+// Collective. Gathers every body that a due or provisionally departed body can touch (their boxes
+// reach each other across the plane) to every rank, which all take the same decision
+// (hand_over.h). Most steps nothing is near the plane, and two reductions settle that.
 void FixSorterDepartures::hand_over_step() {
   bodies_.update(true);
   const auto departed = [&](long tag) { return departed_tags_.count(tag) != 0; };
-  double front = -1e300;  // the foremost sphere of the bodies not departed
+  const auto provisional = [&](long tag) { return provisional_.count(tag) != 0; };
+  double front = -1e300;  // the foremost sphere of the bodies not departed or departed provisionally
   for (const BodyState &b : bodies_.bodies())
-    if (b.clump && !departed(b.tag)) front = std::max(front, b.hi[0]);
+    if (b.clump && (!departed(b.tag) || provisional(b.tag))) front = std::max(front, b.hi[0]);
   MPI_Allreduce(MPI_IN_PLACE, &front, 1, MPI_DOUBLE, MPI_MAX, world);
-  double rear = 1e300;  // the hindmost sphere of the due bodies and of the departed ones within reach
+  double rear = 1e300;  // the hindmost sphere of the due, the provisional, and the departed within reach
   for (const BodyState &b : bodies_.bodies())
     if (b.clump && (departed(b.tag) ? b.lo[0] <= front : b.x[0] >= plane_x_)) rear = std::min(rear, b.lo[0]);
   MPI_Allreduce(MPI_IN_PLACE, &rear, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (rear > front) return;  // no body due, none departed within reach of one that is not
+  if (rear > front) return;  // no body due or provisional, none departed within reach of one that is not
 
   // The due bodies are those whose state post_integrate took (a body inserted past the plane later
   // in the step is due in the next); their owners may have changed since.
@@ -147,51 +155,93 @@ void FixSorterDepartures::hand_over_step() {
   std::vector<double> mine;
   for (int i = 0; i < bodies_.size(); ++i) {
     const BodyState &b = bodies_[i];
-    if (!b.clump || (departed(b.tag) ? b.lo[0] > front : b.hi[0] < rear)) continue;
-    HandOverBody body{b.tag, departed(b.tag), due.count(b.tag) != 0, false, {}};
+    const bool reach = departed(b.tag) ? provisional(b.tag) || b.lo[0] <= front : b.hi[0] >= rear;
+    if (!b.clump || !reach) continue;
     const auto held = held_since_.find(b.tag);
-    body.must_go = hold_max_steps_ == 0 || (held != held_since_.end() && step - held->second >= hold_max_steps_);
+    const bool must_go = hold_max_steps_ == 0 || (held != held_since_.end() && step - held->second >= hold_max_steps_);
+    HandOverBody body{b.tag, departed(b.tag), due.count(b.tag) != 0, must_go, provisional(b.tag), {}};
     for (const int *s = bodies_.spheres_begin(i); s != bodies_.spheres_end(i); ++s) {
       const double *x = atom->x[*s];
       body.spheres.push_back(HandOverSphere{{x[0], x[1], x[2]}, radius ? radius[*s] : 0.0});
     }
     append_hand_over_body(body, mine);
   }
-  const HandOverResult result = hand_over(read_hand_over_bodies(gather_rows_everywhere(world, mine)));
+  const std::vector<HandOverBody> near = read_hand_over_bodies(gather_rows_everywhere(world, mine));
+  const HandOverResult result = hand_over(near);
 
-  if (comm->me == 0 && !result.depart.empty()) {
-    const std::unordered_set<long> going(result.depart.begin(), result.depart.end());
-    for (std::size_t r = 0; r < due_states.size(); r += kDepartureRowWidth)
-      if (going.count(static_cast<long>(due_states[r])))
-        rows_.insert(rows_.end(), due_states.begin() + static_cast<long>(r),
-                     due_states.begin() + static_cast<long>(r + kDepartureRowWidth));
-  }
-  for (long tag : result.depart) {
-    departed_tags_.insert(tag);
-    const auto held = held_since_.find(tag);
+  const std::unordered_set<long> going(result.depart.begin(), result.depart.end());
+  if (comm->me == 0)
+    for (std::size_t r = 0; r < due_states.size(); r += kDepartureRowWidth) {
+      const long tag = static_cast<long>(due_states[r]);
+      if (going.count(tag))
+        provisional_rows_[tag].assign(due_states.begin() + static_cast<long>(r),
+                                      due_states.begin() + static_cast<long>(r + kDepartureRowWidth));
+    }
+  for (const HandOverBody &body : near) {
+    if (!going.count(body.tag)) continue;
+    departed_tags_.insert(body.tag);
+    provisional_[body.tag] = step;
+    if (body.must_go) forced_.insert(body.tag);  // its contact is reported, not undone
+    const auto held = held_since_.find(body.tag);
     if (held == held_since_.end()) continue;
     ++held_bodies_;
     longest_hold_ = std::max(longest_hold_, step - held->second);
     held_since_.erase(held);
   }
   for (long tag : result.held) held_since_.emplace(tag, step);
+  for (const auto &[a, b] : result.flight_contacts)
+    for (long tag : {a, b})
+      if (provisional(tag)) touched_in_flight_.insert(tag);
+
   for (const auto &pair : result.late_contacts) {
+    const long tag = pair.first;
+    if (provisional(tag) && !going.count(tag) && !forced_.count(tag) && !touched_in_flight_.count(tag)) {
+      retract(tag);  // it departs again, with the body that caught it or once they part
+      continue;
+    }
     if (!late_pairs_.insert(pair).second) continue;
-    late_bodies_.insert(pair.first);
-    contact_rows_.insert(contact_rows_.end(), {static_cast<double>(pair.first), static_cast<double>(pair.second),
+    late_bodies_.insert(tag);
+    contact_rows_.insert(contact_rows_.end(), {static_cast<double>(tag), static_cast<double>(pair.second),
                                                static_cast<double>(step), update->get_cur_time()});
     if (comm->me == 0)
-      error->warning(FLERR, ("Fix sorter/departures: body " + std::to_string(pair.first) +
-                             " is touched by body " + std::to_string(pair.second) +
-                             ", which has not departed, at step " + std::to_string(step) +
-                             ": a flight stage cannot reproduce that contact")
+      error->warning(FLERR, ("Fix sorter/departures: body " + std::to_string(tag) + " is touched by body " +
+                             std::to_string(pair.second) + ", which has not departed, at step " +
+                             std::to_string(step) + ": a flight stage cannot reproduce that contact")
                                 .c_str());
   }
+  for (auto it = provisional_.begin(); it != provisional_.end();)
+    it = step - it->second >= settle_steps_ ? settle(it) : std::next(it);
+}
+
+void FixSorterDepartures::retract(long tag) {
+  departed_tags_.erase(tag);
+  provisional_.erase(tag);
+  forced_.erase(tag);
+  provisional_rows_.erase(tag);
+  ++retracted_;
+}
+
+std::map<long, long>::iterator FixSorterDepartures::settle(std::map<long, long>::iterator provisional) {
+  const long tag = provisional->first;
+  const auto row = provisional_rows_.find(tag);
+  if (row != provisional_rows_.end()) {  // rank 0
+    rows_.insert(rows_.end(), row->second.begin(), row->second.end());
+    provisional_rows_.erase(row);
+  }
+  forced_.erase(tag);
+  touched_in_flight_.erase(tag);
+  return provisional_.erase(provisional);
+}
+
+void FixSorterDepartures::settle_all() {
+  for (auto it = provisional_.begin(); it != provisional_.end();) it = settle(it);
 }
 
 void FixSorterDepartures::post_run() { flush(); }
 
+// Provisional departures are settled as they stand: the run ends before anything could undo them.
 void FixSorterDepartures::write_held_records(bool all_ranks) {
+  settle_all();
   if (all_ranks) flush();
   file_->mark_ended_early(all_ranks);
   if (contacts_file_) contacts_file_->mark_ended_early(all_ranks);
@@ -224,13 +274,14 @@ double FixSorterDepartures::compute_scalar() {
 }
 
 // f_ID[1] bodies departed, [2] of them held back by a contact first, [3] bodies touched after
-// departing by one that had not, [4] the longest hold [steps].
+// departing by one that had not (reported), [4] the longest hold [steps], [5] departures retracted.
 double FixSorterDepartures::compute_vector(int n) {
   switch (n) {
     case 0: return compute_scalar();
     case 1: return static_cast<double>(held_bodies_);
     case 2: return static_cast<double>(late_bodies_.size());
-    default: return static_cast<double>(longest_hold_);
+    case 3: return static_cast<double>(longest_hold_);
+    default: return static_cast<double>(retracted_);
   }
 }
 

@@ -5,7 +5,9 @@
 // "Staged runs"). A body whose centre has passed the departure plane departs in the first step in
 // which every body it touches has departed or departs with it; touching bodies that have all
 // passed the plane depart together. A body touched after its departure by one that has not
-// departed is a late contact: the flight stage cannot reproduce it, and it is reported.
+// departed is a late contact; fix sorter/departures retracts a departure that is still
+// provisional (recent, and its body has touched no other departed body since), and reports the
+// others: a flight stage cannot reproduce them.
 #ifndef LMP_SORTER_HAND_OVER_H
 #define LMP_SORTER_HAND_OVER_H
 
@@ -24,6 +26,7 @@ struct HandOverBody {
   bool departed;      // departed in an earlier step
   bool past_plane;    // its centre of mass lies past the departure plane (not departed: it is due)
   bool must_go;       // due, and held back for as long as allowed: departs now whatever it touches
+  bool provisional;   // departed, but the departure may still be retracted
   std::vector<HandOverSphere> spheres;
 };
 
@@ -35,6 +38,9 @@ struct HandOverResult {
   std::vector<long> depart;                          // due bodies that depart in this step
   std::vector<long> held;                            // due bodies held back by a contact
   std::vector<std::pair<long, long>> late_contacts;  // (departed or departing body, body not departed) touching
+  // Touching pairs of departed or departing bodies of which one is provisional or departing: a
+  // retraction of one would take a contact from the other's flight.
+  std::vector<std::pair<long, long>> flight_contacts;
 };
 
 // The decision for one step over the bodies near the plane (every body that can touch a due or
@@ -42,7 +48,7 @@ struct HandOverResult {
 HandOverResult hand_over(const std::vector<HandOverBody> &bodies);
 
 // The bodies as flat rows of doubles, as ranks exchange them: tag, departed, past_plane, must_go,
-// sphere count, then x, y, z, r per sphere.
+// provisional, sphere count, then x, y, z, r per sphere.
 void append_hand_over_body(const HandOverBody &body, std::vector<double> &rows);
 // Throws std::invalid_argument for a truncated or malformed buffer.
 std::vector<HandOverBody> read_hand_over_bodies(const std::vector<double> &rows);

@@ -10,10 +10,11 @@ stages     every body that passed x = 0.01 in the belt stage is released once in
            leave the belt spinning at tens of rad/s in random orientations, so a wrong orientation or
            spin would move spheres by millimetres). With --np 2: the same files as on one rank.
 contacts   bodies that touch at the departure plane (in.contacts): one pushed across it by the next is
-           held back until they part, and its flight stage is then the first stage's to 1e-9, as is a
-           free body's; a body that the next one catches after it departed is listed in the contacts
-           file (and its flight stage does differ); with hold_max 0 the pushed body departs as it
-           crosses and its contact is listed too. With --np 2: the same files as on one rank.
+           held back until they part; a body that the next one catches soon after it departed
+           departs again (its departure is retracted); every body's flight stage is then the first
+           stage's to 1e-9. With settle 0 the caught body's contact is listed in the contacts file
+           (and its flight stage does differ), with hold_max 0 the pushed body's too. With --np 2:
+           the same files as on one rank.
 bad_input  wrong arguments and records stop with an error that names the style, file and line"""
 import math
 import os
@@ -108,12 +109,14 @@ CONTACT_BODIES = {1: (-0.0002, 0.0, 0.3), 2: (-0.0043, 0.0, 0.5), 3: (0.0005, 0.
                   5: (-0.001, -0.015, 0.5)}
 
 
-def contact_run(args, name, stage, record=None, np=1, hold_max=None):
+def contact_run(args, name, stage, record=None, np=1, hold_max=None, settle=None):
     variables = {"stage": stage}
     if record:
         variables["record"] = record
     if hold_max is not None:
         variables["hold_max"] = hold_max
+    if settle is not None:
+        variables["settle"] = settle
     return sr.run_scene(args, HERE, "in.contacts", name, np=np, variables=variables)[0]
 
 
@@ -147,44 +150,56 @@ def departures_and_contacts(run_dir):
     return departures, contacts
 
 
+def reproduced(first, second, bodies):
+    """Problems of the bodies whose crossings of x = 0.02 differ between the two stages."""
+    to_record = source_ids(first)
+    belt = by_source(first, "first-crossings.csv")
+    flight = {to_record[tag]: r for tag, r in by_source(second, "second-crossings.csv").items()}
+    return ["body %d at x = 0.02: %s" % (body, "missing" if body not in flight else
+            ", ".join("%s %.12g in the second stage, %.12g in the first" % (c, flight[body][c], belt[body][c])
+                      for c in ("t", "y", "z", "vx", "vy", "vz") if abs(flight[body][c] - belt[body][c]) > TOLERANCE))
+            for body in bodies if body not in flight or any(abs(flight[body][c] - belt[body][c]) > TOLERANCE
+                                                            for c in ("t", "y", "z", "vx", "vy", "vz"))]
+
+
 def check_contacts(args):
     record = contact_record(args)
     first = contact_run(args, "np%d" % args.np, 1, record, np=args.np)
     departures, contacts = departures_and_contacts(first)
     sr.check(sorted(departures) == [1, 2, 3, 4, 5], "departed: %s" % sorted(departures))
-    pushed = departures[1]
+    pushed, caught = departures[1], departures[3]
     sr.check(pushed["x"] > 2 * pushed["vx"] * 1e-5 and departures[2]["step"] > pushed["step"],
              "body 1 departed at x = %.3g m, step %d (body 2 at step %d): it was not held while 2 pushed it" %
              (pushed["x"], pushed["step"], departures[2]["step"]))
-    sr.check(contacts == [(3, 4)], "late contacts %s, expected [(3, 4)]" % contacts)
-
+    sr.check(caught["step"] > 134 and contacts == [],
+             "body 3 departed at step %d, late contacts %s: its departure at step 101 was not retracted when body 4 "
+             "caught it at step 134" % (caught["step"], contacts))
     second = contact_run(args, "second%d" % args.np, 2, os.path.join(first, "departures.csv"))
-    to_record = source_ids(first)
-    belt = by_source(first, "first-crossings.csv")
-    flight = {to_record[tag]: r for tag, r in by_source(second, "second-crossings.csv").items()}
-    sr.check(sorted(belt) == [1, 2, 3, 4, 5] and {1, 2, 5} <= set(flight),
-             "bodies crossing x = 0.02: %s in the first stage, %s in the second" % (sorted(belt), sorted(flight)))
-    for body in (1, 2, 5):
-        for column in ("t", "y", "z", "vx", "vy", "vz"):
-            sr.check(abs(flight[body][column] - belt[body][column]) <= TOLERANCE, "body %d at x = 0.02: %s %.12g in "
-                     "the second stage, %.12g in the first" % (body, column, flight[body][column], belt[body][column]))
-    sr.check(3 not in flight or abs(flight[3]["t"] - belt[3]["t"]) > 1e-6,
-             "body 3's flight is the first stage's although body 4 hit it")
+    problems = reproduced(first, second, (1, 2, 3, 4, 5))
+    sr.check(not problems, "; ".join(problems))
+
+    settled = contact_run(args, "settle0-np%d" % args.np, 1, record, np=args.np, settle=0)
+    at_once, listed = departures_and_contacts(settled)
+    sr.check(at_once[3]["step"] == 101 and listed == [(3, 4)],
+             "settle 0: body 3 departed at step %d, late contacts %s" % (at_once[3]["step"], listed))
+    unsettled = contact_run(args, "settle0-second%d" % args.np, 2, os.path.join(settled, "departures.csv"))
+    sr.check(len(reproduced(settled, unsettled, (3,))) == 1, "settle 0: body 3's flight is the first stage's "
+             "although body 4 hit it after its departure")
 
     crossing = contact_run(args, "hold0-np%d" % args.np, 1, record, np=args.np, hold_max=0)
-    crossing_departures, listed = departures_and_contacts(crossing)
-    at_once = crossing_departures[1]
-    sr.check(at_once["x"] <= at_once["vx"] * 1e-5 and listed == [(1, 2), (3, 4)],
-             "hold_max 0: body 1 departed at x = %.3g m, late contacts %s" % (at_once["x"], listed))
-    print("body 1 held %d steps while body 2 pushed it; bodies 1, 2, 5 cross x = 0.02 in the second stage as in the "
-          "first; late contact %s listed" % (pushed["step"] - at_once["step"], contacts))
+    forced, listed = departures_and_contacts(crossing)
+    sr.check(forced[1]["x"] <= forced[1]["vx"] * 1e-5 and listed == [(1, 2), (3, 4)],
+             "hold_max 0: body 1 departed at x = %.3g m, late contacts %s" % (forced[1]["x"], listed))
+    print("body 1 held %d steps while body 2 pushed it, body 3's departure retracted when body 4 caught it: every "
+          "body crosses x = 0.02 in the second stage as in the first; settle 0 and hold_max 0 list those contacts" %
+          (pushed["step"] - forced[1]["step"]))
     if args.np > 1:  # the same records as on one rank, up to the body tags, which depend on the ranks
         serial = args.serial_dir or contact_run(args, "np1", 1, record)
         without_tags = lambda rows: {k: {c: v for c, v in r.items() if c != "id"} for k, r in rows.items()}
         serial_departures, serial_contacts = departures_and_contacts(serial)
         sr.check(without_tags(serial_departures) == without_tags(departures) and serial_contacts == contacts,
                  "departures or contacts differ between np1 and np%d" % args.np)
-        sr.check(without_tags(by_source(serial, "first-crossings.csv")) == without_tags(belt),
+        sr.check(without_tags(by_source(serial, "first-crossings.csv")) == without_tags(by_source(first, "first-crossings.csv")),
                  "crossings differ between np1 and np%d" % args.np)
         print("np1 and np%d: the same departures, contacts and crossings" % args.np)
 
@@ -223,6 +238,9 @@ BAD_DEPARTURES = (
     ({}, "x 0.01", "expects the keyword 'file FILE'"),
     ({}, "x fast file d.csv", "x (the departure plane) expects a number, got 'fast'"),
     ({"bodies": 0}, "x 0.01 file d.csv", "records multi-sphere bodies; this scene has no fix multisphere"),
+    ({}, "x 0.01 file d.csv hold_max -1", "hold_max expects a time >= 0, got '-1'"),
+    ({}, "x 0.01 file d.csv settle soon", "settle expects a number, got 'soon'"),
+    ({}, "x 0.01 file d.csv contacts", "contacts expects a file name"),
 )
 
 

@@ -16,8 +16,9 @@ using LAMMPS_NS::HandOverSphere;
 
 namespace {
 
-HandOverBody body(long tag, bool departed, bool past_plane, std::vector<HandOverSphere> spheres, bool must_go = false) {
-  return HandOverBody{tag, departed, past_plane, must_go, std::move(spheres)};
+HandOverBody body(long tag, bool departed, bool past_plane, std::vector<HandOverSphere> spheres, bool must_go = false,
+                  bool provisional = false) {
+  return HandOverBody{tag, departed, past_plane, must_go, provisional, std::move(spheres)};
 }
 
 HandOverSphere sphere(double x, double y, double z, double r) { return HandOverSphere{{x, y, z}, r}; }
@@ -67,9 +68,25 @@ TEST_CASE("a due body departs unless it touches a body that stays") {
     CHECK(r.depart.empty());
     CHECK(r.late_contacts == std::vector<std::pair<long, long>>{{1, 2}});
   }
-  SECTION("contacts among departed bodies decide nothing") {
+  SECTION("contacts among settled departed bodies decide nothing") {
     const auto r = LAMMPS_NS::hand_over({body(1, true, true, at(0.9)), body(2, true, true, at(0))});
     CHECK(r.late_contacts.empty());
+    CHECK(r.flight_contacts.empty());
+  }
+  SECTION("a provisional body's contacts in flight are listed, with settled and with departing bodies") {
+    const auto r = LAMMPS_NS::hand_over({body(1, true, true, at(0.9), false, true), body(2, true, true, at(0)),
+                                         body(3, false, true, at(1.8)), body(4, false, true, at(9)),
+                                         body(5, false, false, at(9.9))});
+    CHECK(as_set(r.depart) == std::set<long>{3});
+    CHECK(r.held == std::vector<long>{4});
+    CHECK(std::set<std::pair<long, long>>(r.flight_contacts.begin(), r.flight_contacts.end()) ==
+          std::set<std::pair<long, long>>{{1, 2}, {1, 3}});
+    CHECK(r.late_contacts.empty());
+  }
+  SECTION("a provisional body caught by one behind the plane is a late contact") {
+    const auto r = LAMMPS_NS::hand_over({body(1, true, true, at(0.9), false, true), body(2, false, false, at(0))});
+    CHECK(r.late_contacts == std::vector<std::pair<long, long>>{{1, 2}});
+    CHECK(r.flight_contacts.empty());
   }
   SECTION("held for as long as allowed: departs anyway, and the contact is late") {
     const auto r = LAMMPS_NS::hand_over({body(1, false, true, at(0), true), body(2, false, false, at(-0.9))});
@@ -134,27 +151,29 @@ TEST_CASE("the decision is the contact graph's: due bodies depart by whole compo
 }
 
 TEST_CASE("the bodies survive their flat rows, and broken rows are refused") {
-  const std::vector<HandOverBody> bodies{body(7, true, false, {sphere(1, 2, 3, 0.5), sphere(-1, 0, 0.25, 0.125)}),
+  const std::vector<HandOverBody> bodies{body(7, true, false, {sphere(1, 2, 3, 0.5), sphere(-1, 0, 0.25, 0.125)}, false, true),
                                          body(9, false, true, {}, true)};
   std::vector<double> rows;
   for (const HandOverBody &b : bodies) LAMMPS_NS::append_hand_over_body(b, rows);
-  CHECK(rows.size() == 5 + 8 + 5);
+  CHECK(rows.size() == 6 + 8 + 6);
   const auto back = LAMMPS_NS::read_hand_over_bodies(rows);
   REQUIRE(back.size() == 2);
   CHECK(back[0].tag == 7);
   CHECK(back[0].departed);
   CHECK_FALSE(back[0].past_plane);
+  CHECK(back[0].provisional);
+  CHECK_FALSE(back[1].provisional);
   REQUIRE(back[0].spheres.size() == 2);
   CHECK(back[0].spheres[1].x[2] == 0.25);
   CHECK(back[0].spheres[1].r == 0.125);
   CHECK(back[1].must_go);
   CHECK(back[1].spheres.empty());
 
-  std::vector<double> cut(rows.begin(), rows.end() - 6);
+  std::vector<double> cut(rows.begin(), rows.end() - 7);
   CHECK_THROWS_AS(LAMMPS_NS::read_hand_over_bodies(cut), std::invalid_argument);
   std::vector<double> twice = rows;
-  twice.insert(twice.end(), rows.begin() + 13, rows.end());
+  twice.insert(twice.end(), rows.begin() + 14, rows.end());
   CHECK_THROWS_WITH(LAMMPS_NS::read_hand_over_bodies(twice), Catch::Contains("body 9 twice"));
-  rows[4] = 2.5;
+  rows[5] = 2.5;
   CHECK_THROWS_AS(LAMMPS_NS::read_hand_over_bodies(rows), std::invalid_argument);
 }
