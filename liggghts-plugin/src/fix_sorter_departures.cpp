@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -82,6 +83,16 @@ FixSorterDepartures::~FixSorterDepartures() {
   forget_records(this);
   settle_all();
   flush();
+  int rank = 0;
+  MPI_Comm_rank(world, &rank);
+  if (rank != 0) return;
+  char summary[320];
+  std::snprintf(summary, sizeof summary,
+                "fix sorter/departures %s: %.0f bodies departed; %ld waited for a contact to end (longest %ld steps), "
+                "%ld departures retracted, %zu bodies touched after departing by one that had not\n",
+                id, departed_, held_bodies_, longest_hold_, retracted_, late_bodies_.size());
+  if (screen) std::fputs(summary, screen);
+  if (logfile) std::fputs(summary, logfile);
 }
 
 int FixSorterDepartures::setmask() { return POST_INTEGRATE | END_OF_STEP; }
