@@ -54,6 +54,7 @@ void expect_record(LineReader& reader, std::string_view keyword, std::size_t val
 
 // The shortest data line, "0 0 0 0 0 0", with the line end before it.
 constexpr long kShortestDataLine = 12;
+constexpr long kMaxBoxCubes = 10000000L;
 
 // `text` is what `reader` reads: the header is checked against what follows it before anything
 // is allocated for the data.
@@ -78,13 +79,18 @@ FieldGeometry parse_header(LineReader& reader, std::string_view text, const std:
     if (n < 1 || n > 100000) reader.fail("expected cube counts between 1 and 100000");
     g.size[d] = static_cast<int>(n);
   }
+  // The box is held whole in memory (25 bytes a cube): 1e7 cubes, 250 MB, is a 0.25 mm field of
+  // the 2 mm export's box; a larger one is a mistake, not a finer field.
   const long capacity = static_cast<long>(g.size[0]) * g.size[1] * g.size[2];
-  if (capacity > 200000000L) reader.fail("the box of " + std::to_string(capacity) + " cubes is too large");
+  if (capacity > kMaxBoxCubes)
+    reader.fail("the box of " + std::to_string(capacity) + " cubes is too large (at most " +
+                std::to_string(kMaxBoxCubes) + ")");
 
   expect_record(reader, "cells", 1, "the number of data lines");
   g.cells = reader.integer(reader.fields()[1], "the number of data lines");
-  if (g.cells < 0 || g.cells > capacity)
-    reader.fail("expected between 0 and " + std::to_string(capacity) + " data lines (the cubes of the box)");
+  // A field without a cube is still air everywhere: an empty export, not a jet.
+  if (g.cells < 1 || g.cells > capacity)
+    reader.fail("expected between 1 and " + std::to_string(capacity) + " data lines (the cubes of the box)");
   const auto header_end = static_cast<std::size_t>(reader.line().data() + reader.line().size() - text.data());
   const long rest = static_cast<long>(text.size() - header_end);
   if (g.cells > rest / kShortestDataLine)

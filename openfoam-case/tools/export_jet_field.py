@@ -402,6 +402,9 @@ def write_field(path, header_lines, origin, spacing, size, averages, mask):
     velocities = averages[cells[:, 0], cells[:, 1], cells[:, 2]]
     if not np.all(np.isfinite(velocities)):
         raise ExportError("internal error: a kept cube has no finite average")
+    if len(cells) == 0:
+        raise ExportError("%s: no cube is left after trimming (is the case's flow still at rest?): "
+                          "a jet field needs at least one" % path)
     lines = ["# " + line for line in header_lines]
     lines += [FORMAT_MAGIC, "spacing %.9g" % spacing,
               "origin %.9g %.9g %.9g" % tuple(origin), "size %d %d %d" % tuple(size),

@@ -69,9 +69,9 @@ def read(path):
             header["origin"] = np.array(_floats(words[1:], path, line_no, 3, "origin a0 b0 s0"))
         else:
             values = _floats(words[1:], path, line_no, 3 if expected == "size" else 1, expected)
-            if any(v != int(v) or v < (1 if expected == "size" else 0) for v in values):
-                raise JetFieldError("%s:%d: %s must be %s integers" % (path, line_no, expected,
-                                                                      "positive" if expected == "size" else "non-negative"))
+            # cells >= 1 as well: a field without a cube is still air everywhere, an empty export.
+            if any(v != int(v) or v < 1 for v in values):
+                raise JetFieldError("%s:%d: %s must be positive integers" % (path, line_no, expected))
             header[expected] = [int(v) for v in values]
     if len(header) < len(HEADER_KEYWORDS):
         raise JetFieldError("%s:%d: header ends before '%s'" % (path, len(lines), HEADER_KEYWORDS[len(header)]))

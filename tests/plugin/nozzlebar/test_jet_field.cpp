@@ -80,7 +80,11 @@ TEST_CASE("Bad field files are refused with file, line and what was expected", "
              Catch::Contains("bad.jet:3: expected 'origin' followed by three coordinates"));
   CHECK_THAT(error_of("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 4 0 3\n"),
              Catch::Contains("bad.jet:4: expected cube counts between 1 and"));
-  CHECK_THAT(error_of(header + "cells 25\n"), Catch::Contains("bad.jet:6: expected between 0 and 24 data lines"));
+  CHECK_THAT(error_of(header + "cells 25\n"), Catch::Contains("bad.jet:6: expected between 1 and 24 data lines"));
+  CHECK_THAT(error_of(header + "cells 0\n"), Catch::Contains("bad.jet:6: expected between 1 and 24 data lines"));
+  // A header alone may not claim a box larger than the memory the reader allows (1e7 cubes).
+  CHECK_THAT(error_of("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 1000 1000 11\ncells 1\n"),
+             Catch::Contains("bad.jet:4: the box of 11000000 cubes is too large (at most 10000000)"));
   CHECK_THAT(error_of(header), Catch::Contains("expected 'cells' followed by the number of data lines, found the end of the file"));
   // Wrong counts, both ways.
   CHECK_THAT(error_of(header + "cells 2\n0 0 0 1.000 2.000 3.000\n"),
