@@ -227,10 +227,14 @@ def bad_input(args):
     bad = os.path.join(staged(args, "bad"), "bad.jet")
     with open(bad, "w") as f:
         f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 2 2 2\ncells 1\n0 0 0 1 nan 3\n")
-    # The header alone announces 50 million cubes: refused when the fix is defined, before its 1.2 GB.
+    # The header alone announces 5 million cubes: refused when the fix is defined, before its box is
+    # allocated; a box beyond the reader's 1e7 cubes is refused too.
     huge = os.path.join(staged(args, "bad"), "huge.jet")
     with open(huge, "w") as f:
-        f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 50000000\n")
+        f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 20\ncells 5000000\n")
+    vast = os.path.join(staged(args, "bad"), "vast.jet")
+    with open(vast, "w") as f:
+        f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 1\n0 0 0 0 0 1\n")
     cases = [
         (good + " colour red", "unknown keyword 'colour'"),
         ("origin 0 0 0 direction 0 0 1", "keyword 'field FILE' is required"),
@@ -245,10 +249,11 @@ def bad_input(args):
         ("field bad.jet origin 0 0 0 direction 0 0 1 open 0 0 1",
          "bad.jet:6: expected a velocity component [m/s] (a finite number), found 'nan'"),
         ("field huge.jet origin 0 0 0 direction 0 0 1",
-         "huge.jet:5: 'cells 50000000' announces more data lines than the file holds: only 1 bytes follow, "
+         "huge.jet:5: 'cells 5000000' announces more data lines than the file holds: only 1 bytes follow, "
          "room for at most 0 (a data line takes at least 12 bytes"),
+        ("field vast.jet origin 0 0 0 direction 0 0 1", "vast.jet:4: the box of 50000000 cubes is too large (at most 10000000)"),
     ]
-    sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad, huge))
+    sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad, huge, vast))
     # No valve opens: the bad data lines are never read (a scene without jets loads no field).
     _, screen = sr.run_scene(args, HERE, "in.bad", "bad_never_opened", files=(bad,),
                              variables=dict(arguments="field bad.jet origin 0 0 0 direction 0 0 1"))

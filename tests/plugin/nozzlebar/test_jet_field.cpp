@@ -115,13 +115,14 @@ TEST_CASE("A header that announces more data lines than the file can hold is ref
   CHECK_THAT(error_of(header + "cells 1\n"), Catch::Contains("bad.jet:6: 'cells 1' announces more data lines"));
   // The shortest lines fit exactly, the last one without its line end.
   CHECK(JetField::parse(header + "cells 2\n0 0 0 0 0 0\n1 0 0 0 0 0", "short.jet").geometry().cells == 2);
-  // The issue's file: 50 million cubes announced by a header alone. Refused from the header, so a
-  // scene refuses it when the fix is defined and never allocates the 1.2 GB of its box.
-  const std::string huge = "format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 50000000\n";
+  // The issue's file: 5 million cubes announced by a header alone (the box within the reader's
+  // limit). Refused from the header, so a scene refuses it when the fix is defined and never
+  // allocates its box.
+  const std::string huge = "format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 20\ncells 5000000\n";
   const std::string path = "test_jet_field.huge.jet";
   std::ofstream(path) << huge;
   CHECK_THROWS_WITH(JetField::read_geometry(path),
-                    Catch::Contains(path + ":5: 'cells 50000000' announces more data lines than the file holds: "
+                    Catch::Contains(path + ":5: 'cells 5000000' announces more data lines than the file holds: "
                                            "only 1 bytes follow, room for at most 0"));
   std::remove(path.c_str());
 }
