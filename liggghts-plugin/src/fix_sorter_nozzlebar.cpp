@@ -96,9 +96,7 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
       sphere_shape_{0.0, sorter::drag::FrictionLaw(1.0, 1.0, sorter::drag::air, 1.0)} {
   sorter::jet::BarPlacement placement;
   placement.axis = {0.0, 1.0, 0.0};
-  placement.pitch = 0.18 / 16.0;
-  placement.valves = 16;
-  bool have_origin = false, have_direction = false;
+  bool have_origin = false, have_direction = false, have_pitch = false, have_valves = false;
   std::vector<sorter::jet::Opening> static_openings;
   std::vector<std::string> schedule_files;
 
@@ -130,11 +128,13 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
     } else if (args.is(i, "pitch")) {
       placement.pitch = args.number(i + 1, "pitch");
       if (!(placement.pitch > 0.0)) args.fail("pitch expects a positive distance");
+      have_pitch = true;
       i += 2;
     } else if (args.is(i, "valves")) {
       const long valves = args.integer(i + 1, "valves");
       if (valves < 1 || valves > 100000) args.fail("valves expects a number of valves from 1 to 100000");
       placement.valves = static_cast<int>(valves);
+      have_valves = true;
       i += 2;
     } else if (args.is(i, "overlap")) {
       const std::string mode = args.text(i + 1, "overlap", "'sum' or 'largest'");
@@ -170,6 +170,7 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
   if (field_path_.empty()) fail("keyword 'field FILE' is required");
   if (!have_origin) fail("keyword 'origin x y z' is required (the start of the bar)");
   if (!have_direction) fail("keyword 'direction sx sy sz' is required (the jet axis)");
+  if (!have_pitch || !have_valves) fail("keywords 'pitch p' and 'valves N' are required (the scene's valves)");
 
   try {
     bar_ = std::make_unique<sorter::jet::JetBar>(sorter::jet::JetField::read_geometry(field_path_), placement);

@@ -59,7 +59,14 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
   }
 
   std::string filename;
-  bool nozzles_given = false;
+  bool nozzles_given = false, bar_given = false;
+  // Conventions, not the scene: the belt ends at x = 0, the jets blow vertically unless told, the
+  // line scan's bodies leave the belt at its plane. The bar and the valves are the scene's.
+  flight_.belt_end_x = 0.0;
+  flight_.jets.z = 0.0;
+  flight_.jets.dir_x = 0.0;
+  flight_.jets.dir_z = 1.0;
+  flight_.release_z = 0.0;
   while (iarg < narg) {
     if (args.is(iarg, "file")) {
       filename = args.text(iarg + 1, "file", "a file name");
@@ -72,6 +79,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
       iarg += 2;
     } else if (args.is(iarg, "bar")) {
       flight_.jets.x = args.number(iarg + 1, "bar");
+      bar_given = true;
       iarg += 2;
     } else if (args.is(iarg, "jets")) {
       flight_.jets.z = args.number(iarg + 1, "jets (the height where the jets' axes meet the mean path at the bar)");
@@ -119,7 +127,8 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
     }
   }
   if (filename.empty()) args.fail("expects the keyword 'file FILE' (every prediction is written there)");
-  if (!(flight_.jets.x > flight_.belt_end_x)) args.fail("the bar must lie downstream of the belt end (bar > belt_end)");
+  if (bar_given && !(flight_.jets.x > flight_.belt_end_x))
+    args.fail("the bar must lie downstream of the belt end (bar > belt_end)");
   if (model_ == Model::LineScan && flight_.jets.dir_x != 0.0 && !release_given_)
     args.fail("linescan with tilted jets expects 'release_z Z': the height at which the mean flight path leaves "
               "the belt, whose crossing of the jets the line scan predicts");
@@ -127,6 +136,9 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
     args.fail("keyword 'release_z' is the line scan's assumption; idealcv flies from each body's own height");
   if (nozzles_given && !actuator_id_.empty())
     args.fail("nozzles and actuator exclude each other: with an actuator, its valves decide the nozzle");
+  if (!bar_given) args.fail("expects the keyword 'bar X': where the jets' axes meet the mean flight path (the scene's)");
+  if (!nozzles_given && actuator_id_.empty())
+    args.fail("expects 'actuator ID' (the valves of a sorter/nozzlebar) or 'nozzles N YLO YHI' (the scene's valves)");
 
   try {
     flight_.validate();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// fix ID group sorter/predict linescan V|from FILE | idealcv  file FILE [actuator FIX-ID] [keyword value ...]
+// fix ID group sorter/predict linescan V|from FILE | idealcv  file FILE bar X actuator FIX-ID|nozzles N YLO YHI [keyword value ...]
 // The line-scan and ideal constant-velocity predictors: at a body's belt-end crossing, predict
 // when and where it meets the plane of the jets (sorter::tracking::meet_jet_plane), and for a
 // reject-colour body open its valve around that time through a ValveActuator (sorter/nozzlebar).
@@ -65,9 +65,9 @@ class FixSorterPredict : public Fix, private RecordKeeper {
   double neighbour_radius_ = 0.0;  // keyword neighbor_radius: open the neighbour too this near a border
   std::string actuator_id_;
   ValveActuator *actuator_ = nullptr;
-  int nozzles_ = 16;             // valve strips for the nozzle column without an actuator
-  double nozzle_y_lo_ = -0.09;
-  double nozzle_y_hi_ = 0.09;
+  int nozzles_ = 0;              // valve strips for the nozzle column without an actuator (keyword nozzles)
+  double nozzle_y_lo_ = 0.0;
+  double nozzle_y_hi_ = 0.0;
   int flush_every_ = 1000;
 
   BodyAccess bodies_;

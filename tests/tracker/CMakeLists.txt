@@ -21,7 +21,7 @@ sorter_add_catch_test(test_tracker_belt_scene SOURCES test_belt_scene.cpp LIBS s
 # The executable itself: --help documents the options, bad command lines exit 2, run errors 1.
 add_test(NAME sorter_tracker_help COMMAND sorter-tracker --help)
 set_tests_properties(sorter_tracker_help PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "--window-x-max M.*\\[0\\].*--duration S.*\\[0.005\\]")
+  PASS_REGULAR_EXPRESSION "--bar-x M.*\\[the scene's\\].*--window-x-max M.*\\[--belt-end-x\\].*--duration S.*\\[0.005\\]")
 if(TARGET sorter-bench-tracker)
   # The benchmark answers --help with its usage and exit status 0, as every program here does.
   add_test(NAME sorter_bench_tracker_help
@@ -31,8 +31,20 @@ if(TARGET sorter-bench-tracker)
 endif()
 add_test(NAME sorter_tracker_bad_option COMMAND sorter-tracker replay . --bar-y 1)
 set_tests_properties(sorter_tracker_bad_option PROPERTIES LABELS unit WILL_FAIL TRUE)
-add_test(NAME sorter_tracker_missing_directory COMMAND sorter-tracker replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-frames)
-set_tests_properties(sorter_tracker_missing_directory PROPERTIES LABELS unit WILL_FAIL TRUE)
+# A run error (status 1, the directory named), in a scene: the tracker has no geometry of its own.
+set(SORTER_TEST_SCENE --bar-x 0.075 --aim-z 0 --jet-dir-x 0 --jet-dir-z 1 --belt-end-x 0 --release-z 0 --nozzles 16
+    --y-min -0.09 --y-max 0.09 --belt-speed 1.1)
+add_test(NAME sorter_tracker_missing_directory
+         COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); status=$?; echo \"$out\"; \
+test $status -eq 1 && case \"$out\" in *no-such-frames*'is not a directory'*) true ;; *) false ;; esac"
+                 $<TARGET_FILE:sorter-tracker> replay ${CMAKE_CURRENT_BINARY_DIR}/no-such-frames ${SORTER_TEST_SCENE})
+set_tests_properties(sorter_tracker_missing_directory PROPERTIES LABELS unit)
+# Without the scene: a bad command line (status 2) that names what is missing.
+add_test(NAME sorter_tracker_without_scene
+         COMMAND sh -c "out=$(\"$0\" replay . 2>&1); status=$?; echo \"$out\"; \
+test $status -eq 2 && case \"$out\" in *'geometry is missing: --bar-x'*--belt-speed*) true ;; *) false ;; esac"
+                 $<TARGET_FILE:sorter-tracker>)
+set_tests_properties(sorter_tracker_without_scene PROPERTIES LABELS unit)
 # A value outside its option's range is a bad command line too: status 2, the option named.
 add_test(NAME sorter_tracker_range_error
          COMMAND sh -c "out=$(\"$0\" replay . --eject-color 300 2>&1); status=$?; echo \"$out\"; \

@@ -9,6 +9,7 @@
 
 #include "sorter/tracking/tracker.h"
 #include "synthetic_belt.h"
+#include "test_scene.h"
 
 using namespace sorter::tracking;
 using testing::BeltScene;
@@ -81,7 +82,7 @@ double share(long part, const Deviations& d) {
 TEST_CASE("tracking predicts the nozzle-bar time far better than line scan", "[scene]") {
   BeltSceneParameters p;
   p.seed = 11;
-  const Deviations d = run_scene(p, TrackerParameters{});
+  const Deviations d = run_scene(p, testing::test_scene());
   report("base", d);
 
   REQUIRE(d.crossed_particles > 800);
@@ -107,7 +108,7 @@ TEST_CASE("tracking keeps its advantage on a crowded belt with missed detections
   p.arrival_rate = 2500.0;  // about 240 particles in the window at once
   p.detection_probability = 0.95;
   p.noise_sigma = 2e-4;
-  const Deviations d = run_scene(p, TrackerParameters{});
+  const Deviations d = run_scene(p, testing::test_scene());
   report("crowded", d);
   REQUIRE(d.crossed_particles > 2000);
   CHECK(share(d.matched_particles, d) >= 0.9);

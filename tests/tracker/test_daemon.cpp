@@ -16,6 +16,7 @@
 #include "sorter/exchange/exchange_directory.h"
 #include "sorter/tracking/daemon.h"
 #include "synthetic_belt.h"
+#include "test_scene.h"
 
 using namespace sorter::tracking;
 namespace fs = boost::filesystem;
@@ -52,11 +53,20 @@ void write_file(const fs::path& p, const std::string& text) {
 }
 
 DaemonOptions options_for(Mode mode, const fs::path& directory, const fs::path& outputs) {
-  DaemonOptions o = parse_command_line({mode == Mode::serve ? "serve" : "replay", directory.string()});
+  std::vector<std::string> arguments = testing::test_scene_options();
+  arguments.insert(arguments.end(), {mode == Mode::serve ? "serve" : "replay", directory.string()});
+  DaemonOptions o = parse_command_line(arguments);
   o.predictions_path = (outputs / "predictions.csv").string();
   o.commands_path = (outputs / "commands.csv").string();
   o.timeout = 20.0;
   return o;
+}
+
+// The shell command that starts the sorter-tracker executable serving `directory` in the test scene.
+std::string serve_command(const fs::path& directory) {
+  std::string command = std::string(SORTER_TRACKER_EXECUTABLE) + " serve " + directory.string();
+  for (const std::string& word : testing::test_scene_options()) command += " " + word;
+  return command;
 }
 
 testing::BeltScene small_scene() {
@@ -125,8 +135,7 @@ TEST_CASE("serve in lock-step and replay give identical predictions and commands
 TEST_CASE("the sorter-tracker executable serves a DEM running in another process", "[daemon]") {
   const testing::BeltScene scene = small_scene();
   TemporaryDirectory exchange_dir, serve_out, replay_out;
-  const std::string command = std::string(SORTER_TRACKER_EXECUTABLE) + " serve " + exchange_dir.path.string() +
-                              " --quiet --timeout 20 --predictions " + (serve_out.path / "p.csv").string() +
+  const std::string command = serve_command(exchange_dir.path) + " --quiet --timeout 20 --predictions " + (serve_out.path / "p.csv").string() +
                               " --commands " + (serve_out.path / "c.csv").string();
   int status = -1;
   std::thread daemon([&] { status = std::system(command.c_str()); });
@@ -270,8 +279,7 @@ TEST_CASE("serve refuses an exchange directory of an earlier run before it touch
 TEST_CASE("the sorter-tracker executable exits 1 on an old end instead of serving nothing", "[daemon]") {
   TemporaryDirectory exchange_dir;
   exchange::ExchangeDirectory(exchange_dir.path).write_end();
-  const std::string command = std::string(SORTER_TRACKER_EXECUTABLE) + " serve " + exchange_dir.path.string() +
-                              " --timeout 5 2> " + (exchange_dir.path / "stderr.txt").string();
+  const std::string command = serve_command(exchange_dir.path) + " --timeout 5 2> " + (exchange_dir.path / "stderr.txt").string();
   const int status = std::system(command.c_str());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 1);

@@ -103,6 +103,7 @@ TEST_CASE("paths that never meet the plane, and bad input, give nothing", "[flig
 
 TEST_CASE("a camera's view: ride the belt to its end, then fall from the release height", "[flight]") {
   BeltFlight flight;
+  flight.belt_end_x = 0.0;
   flight.jets = JetPlane{0.075, -0.0265, 0.6, 0.8};
   flight.release_z = 0.001;
   // Seen 10 mm before the belt end at 1 m/s: it leaves the belt 10 ms later, then as above.

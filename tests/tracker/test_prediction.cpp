@@ -7,12 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/prediction.h"
+#include "test_scene.h"
 
 using namespace sorter::tracking;
 using sorter::exchange::ValveCommand;
 
 TEST_CASE("nozzle index is floor((y + 0.09) / p) clamped", "[prediction]") {
-  const NozzleBar bar;
+  const NozzleBar bar = testing::test_bar();
   const double p = 0.18 / 16.0;
   CHECK(bar.pitch() == Approx(0.01125));
   CHECK(bar.nozzle_at(-0.09) == 0);
@@ -27,7 +28,7 @@ TEST_CASE("nozzle index is floor((y + 0.09) / p) clamped", "[prediction]") {
 }
 
 TEST_CASE("nozzle_at refuses a position that is not a number instead of casting it", "[prediction]") {
-  const NozzleBar bar;
+  const NozzleBar bar = testing::test_bar();
   CHECK_THROWS_WITH(bar.nozzle_at(std::nan("")), Catch::Contains("nozzle_at") && Catch::Contains("nan"));
   CHECK_THROWS_AS(bar.nozzle_at(std::numeric_limits<double>::infinity()), std::invalid_argument);
   // A bar whose pitch overflows would turn every position into NaN: refused when built.
@@ -35,8 +36,8 @@ TEST_CASE("nozzle_at refuses a position that is not a number instead of casting 
 }
 
 TEST_CASE("bar crossing from the last filtered state", "[prediction]") {
-  const NozzleBar bar;
-  const BeltFlight vertical_jets;
+  const NozzleBar bar = testing::test_bar();
+  const BeltFlight vertical_jets = testing::test_flight();
   // t = 0.2 + (0.075 + 0.002) / 1.1 = 0.27; y = 0.01 + 0.05 * 0.07 = 0.0135.
   const auto c = predict_bar_crossing(ExitState{0.2, -0.002, 0.01, 1.1, 0.05}, bar, vertical_jets, 0.05);
   REQUIRE(c);
@@ -53,10 +54,10 @@ TEST_CASE("with tilted jets the tracker times the opening for their plane", "[pr
   // 1.0 m/s to x = 0, leaves it at z = 0.001 and falls. Its path meets the plane after
   // s = (-b + sqrt(b^2 - 4ac)) / 2a with a = 0.6 g / 2, b = 0.8, c = -0.8 * 0.075 - 0.6 * 0.0275:
   // s = 0.0749561 s after the belt end, 0.010 s after the last measurement at x = -0.010.
-  BeltFlight flight;
+  BeltFlight flight = testing::test_flight();
   flight.jets = JetPlane{0.075, -0.0265, 0.6, 0.8};
   flight.release_z = 0.001;
-  const auto c = predict_bar_crossing(ExitState{0.5, -0.010, 0.02, 1.0, 0.1}, NozzleBar{}, flight, 0.05);
+  const auto c = predict_bar_crossing(ExitState{0.5, -0.010, 0.02, 1.0, 0.1}, testing::test_bar(), flight, 0.05);
   REQUIRE(c);
   CHECK(c->t == Approx(0.5 + 0.010 + 0.0749561).margin(1e-7));
   CHECK(c->y == Approx(0.02 + 0.1 * (0.010 + 0.0749561)).margin(1e-8));
@@ -65,7 +66,7 @@ TEST_CASE("with tilted jets the tracker times the opening for their plane", "[pr
 }
 
 TEST_CASE("valves open d/2 either side, only for the eject colour", "[prediction]") {
-  const NozzleBar bar;
+  const NozzleBar bar = testing::test_bar();
   const ValveScheduler valves(ValveParameters{0.005, 1, 0.0}, bar);
   std::vector<ValveCommand> out;
   valves.schedule(0, BarCrossing{0.3150, 0.0, 8}, out);
@@ -78,7 +79,7 @@ TEST_CASE("valves open d/2 either side, only for the eject colour", "[prediction
 }
 
 TEST_CASE("the neighbour valve opens near a border when asked", "[prediction]") {
-  const NozzleBar bar;
+  const NozzleBar bar = testing::test_bar();
   const ValveScheduler valves(ValveParameters{0.005, 1, 0.002}, bar);
   std::vector<ValveCommand> out;
   const double border = -0.09 + 8 * bar.pitch();
@@ -98,8 +99,8 @@ TEST_CASE("the neighbour valve opens near a border when asked", "[prediction]") 
 }
 
 TEST_CASE("bad valve parameters are refused", "[prediction]") {
-  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.0, 1, 0.0}, NozzleBar{}), std::invalid_argument);
-  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.005, 1, -1.0}, NozzleBar{}), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.0, 1, 0.0}, testing::test_bar()), std::invalid_argument);
+  CHECK_THROWS_AS(ValveScheduler(ValveParameters{0.005, 1, -1.0}, testing::test_bar()), std::invalid_argument);
   CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{0.09, -0.09, 16}), std::invalid_argument);
   CHECK_THROWS_AS(ValveScheduler(ValveParameters{}, NozzleBar{-0.09, 0.09, 0}), std::invalid_argument);
 }

@@ -34,6 +34,8 @@ Measurement at(double x, double y, int color = 0) { return {Position(x, y), colo
 
 TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its last measurement", "[tracks]") {
   TrackManagementParameters p;
+  p.window_x_max = 0.0;
+  p.belt_speed = 1.1;
   p.confirm_hits = 3;
   TrackManager manager(p, filter());
   std::vector<Track> exited;
@@ -61,6 +63,8 @@ TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its la
 
 TEST_CASE("tentative tracks die on the first miss, confirmed ones after max misses", "[tracks]") {
   TrackManagementParameters p;
+  p.window_x_max = 0.0;
+  p.belt_speed = 1.1;
   p.confirm_hits = 2;
   p.max_misses = 2;
   TrackManager manager(p, filter());
@@ -80,6 +84,8 @@ TEST_CASE("tentative tracks die on the first miss, confirmed ones after max miss
 
 TEST_CASE("a missed track predicted beyond the window edge exits with its last filtered state", "[tracks]") {
   TrackManagementParameters p;
+  p.window_x_max = 0.0;
+  p.belt_speed = 1.1;
   p.confirm_hits = 2;
   p.speed_history = 3;
   TrackManager manager(p, filter());

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/tracker.h"
+#include "test_scene.h"
 
 using namespace sorter::tracking;
 using sorter::exchange::Detection;
@@ -28,7 +29,7 @@ TEST_CASE("crossing targets keep their identities", "[tracker]") {
   // Two particles cross in an X at 200 Hz: red from y = -8 mm moving +0.2 m/s, blue from
   // +8 mm moving -0.2 m/s; their centres come within 0.5 mm near x = -0.05. After the
   // crossing each track must still carry its own colour and predict its own side.
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{testing::test_scene()};
   const double dt = 0.005, x0 = -0.094, v = 1.1, vy = 0.2, y0 = 0.008;
   std::vector<Prediction> predictions;
   for (long k = 0; k < 30; ++k) {
@@ -55,7 +56,7 @@ TEST_CASE("crossing targets keep their identities", "[tracker]") {
 }
 
 TEST_CASE("empty frames and a frame crowded with particles are normal", "[tracker]") {
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{testing::test_scene()};
   CHECK(tracker.process(frame_at(0, 0.0, {})).predictions.empty());
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> x(-0.1, 0.0), y(-0.09, 0.09);
@@ -69,7 +70,7 @@ TEST_CASE("empty frames and a frame crowded with particles are normal", "[tracke
 }
 
 TEST_CASE("time must advance, and a refused frame leaves the tracker unchanged", "[tracker]") {
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{testing::test_scene()};
   tracker.process(frame_at(0, 0.100, {Detection{-0.05, 0.0, 1}}));
   CHECK_THROWS_WITH(tracker.process(frame_at(1, 0.100, {})), Catch::Contains("expected a time after"));
   CHECK_THROWS_AS(tracker.process(frame_at(1, 0.095, {})), std::invalid_argument);
@@ -80,7 +81,7 @@ TEST_CASE("time must advance, and a refused frame leaves the tracker unchanged",
 }
 
 TEST_CASE("a detection beyond a camera's range is refused naming its row, the tracker unchanged", "[tracker]") {
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{testing::test_scene()};
   tracker.process(frame_at(0, 0.100, {Detection{-0.05, 0.0, 1}}));
   try {
     tracker.process(frame_at(1, 0.105, {Detection{-0.0445, 0.0, 1}, Detection{-0.02, 1e200, 0}}));
@@ -105,7 +106,7 @@ TEST_CASE("a detection beyond a camera's range is refused naming its row, the tr
 TEST_CASE("coincident detections are one body: one track, work bounded like a spread frame", "[tracker]") {
   // 1000 detections at one point, moving along the belt. Before they were merged, every track
   // gated every detection (10^6 pairs per frame, one cluster of 2000 taking ~2 s).
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{testing::test_scene()};
   for (long k = 0; k < 5; ++k) {
     const double t = 0.005 * static_cast<double>(k);
     const FrameResult& result =
@@ -121,7 +122,7 @@ TEST_CASE("coincident detections are one body: one track, work bounded like a sp
   CHECK(tracker.tracks()[0].last_row == 0);  // the first of the coincident rows
 
   // Two bodies far apart, each seen twice in shuffled rows: two tracks, each on its own row.
-  Tracker pair{TrackerParameters{}};
+  Tracker pair{testing::test_scene()};
   pair.process(frame_at(0, 0.0, {Detection{-0.05, 0.02, 0}, Detection{-0.08, -0.01, 1}, Detection{-0.05, 0.02, 0},
                                  Detection{-0.08, -0.01, 1}}));
   REQUIRE(pair.tracks().size() == 2);

@@ -104,11 +104,13 @@ int run_assignment(int repeats) {
 // lateral drift; centroids get 0.1 mm of noise; rows are shuffled, no ids.
 class SteadyStream {
 public:
+  static constexpr double belt_speed = 1.1;  ///< [m/s]; bodies ride at 0.9 to 1 times it
+
   SteadyStream(int in_window, unsigned seed) : rng_(seed), rate_(in_window * mean_speed / window) {}
 
   sorter::exchange::Frame next(long index, double t) {
     while (next_arrival_ <= t) {
-      particles_.push_back({next_arrival_, (2.0 * unit_(rng_) - 1.0) * 0.088, 1.1 * (1.0 - 0.1 * unit_(rng_)),
+      particles_.push_back({next_arrival_, (2.0 * unit_(rng_) - 1.0) * 0.088, belt_speed * (1.0 - 0.1 * unit_(rng_)),
                             0.02 * normal_(rng_), unit_(rng_) < 0.2 ? 1 : 0});
       next_arrival_ += -std::log(1.0 - unit_(rng_)) / rate_;
     }
@@ -133,7 +135,7 @@ private:
     double t_enter, y, vx, vy;
     int color;
   };
-  static constexpr double window = 0.1, mean_speed = 1.045;
+  static constexpr double window = 0.1, mean_speed = 1.045;  // the mean of belt_speed (1 - 0.1 u)
   std::mt19937_64 rng_;
   std::uniform_real_distribution<double> unit_{0.0, 1.0};
   std::normal_distribution<double> normal_{0.0, 1.0};
@@ -142,6 +144,19 @@ private:
   std::vector<Particle> particles_;
 };
 
+// The benchmark stream's scene: 16 valves across its belt, vertical jets 75 mm past the belt end
+// (x = 0), where the camera window ends.
+TrackerParameters bench_scene() {
+  TrackerParameters p;
+  p.bar = NozzleBar{-0.09, 0.09, 16};
+  p.flight.jets = JetPlane{0.075, 0.0, 0.0, 1.0};
+  p.flight.belt_end_x = 0.0;
+  p.flight.release_z = 0.0;
+  p.management.window_x_max = 0.0;
+  p.management.belt_speed = SteadyStream::belt_speed;
+  return p;
+}
+
 int run_frames(double seconds) {
   const double frame_rate = 200.0;
   std::printf("# per-frame time of Tracker::process [ms], 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
@@ -149,7 +164,7 @@ int run_frames(double seconds) {
               "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions", "cluster");
   for (const int n : {50, 200, 1000, 5000}) {
     SteadyStream stream(n, 42);
-    Tracker tracker{TrackerParameters{}};
+    Tracker tracker{bench_scene()};
     std::vector<double> times, cpu_times, parse_times;
     long predictions = 0;
     int largest_cluster = 0;
@@ -202,7 +217,7 @@ int run_coincident(int n) {
   const std::vector<std::pair<double, double>> coincident(static_cast<std::size_t>(n), {-0.08, 0.01});
   std::vector<std::pair<double, double>> spread(static_cast<std::size_t>(n));
   for (auto& p : spread) p = {x(rng), y(rng)};
-  Tracker coincident_tracker{TrackerParameters{}}, spread_tracker{TrackerParameters{}};
+  Tracker coincident_tracker{bench_scene()}, spread_tracker{bench_scene()};
   std::vector<double> coincident_cpu, spread_cpu;
   std::printf("# %d detections per frame, %d frames at 200 Hz, thread CPU time of Tracker::process [ms]\n", n, frames);
   std::printf("%6s | %10s %7s %8s %7s | %10s %7s %8s %7s\n", "frame", "coinc_ms", "tracks", "pairs", "cluster",
@@ -250,7 +265,7 @@ int run_memory(double hours) {
   const fs::path scratch = fs::temp_directory_path() / fs::unique_path("sorter-bench-mem-%%%%-%%%%");
   fs::create_directories(scratch);
   SteadyStream stream(in_window, 7);
-  Tracker tracker{TrackerParameters{}};
+  Tracker tracker{bench_scene()};
   ResultWriter writer((scratch / "predictions.csv").string(), (scratch / "commands.csv").string());
   const long frames = static_cast<long>(hours * 3600.0 * frame_rate);
   const long report_every = static_cast<long>(600.0 * frame_rate);  // every 10 simulated minutes

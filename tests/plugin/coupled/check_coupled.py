@@ -43,7 +43,11 @@ def run(runner, tracker, ranks):
     for name in ("in.coupled", "belt.stl"):
         shutil.copy(HERE / name, folder)
     jet_fields.round_jet(str(folder / "round_jet.jet"))
-    serve = [tracker, "serve", "exchange", "--predictions", "predictions.csv", "--commands", "commands.csv",
+    # in.coupled's scene: vertical jets at the bar, 16 valves across y in [-0.09, 0.09], the belt
+    # end at x = 0 (where the window ends), spheres released on the belt's plane, a 1.1 m/s belt.
+    scene = ["--bar-x", str(BAR_X), "--aim-z", "0", "--jet-dir-x", "0", "--jet-dir-z", "1", "--belt-end-x", "0",
+             "--release-z", "0", "--nozzles", "16", "--y-min", "-0.09", "--y-max", "0.09", "--belt-speed", "1.1"]
+    serve = [tracker, "serve", "exchange", *scene, "--predictions", "predictions.csv", "--commands", "commands.csv",
              "--timeout", "30"]
     script = (folder / "in.coupled").read_text().replace("${exchange}", "exchange").replace("${field}",
                                                                                             "round_jet.jet")

@@ -222,7 +222,7 @@ def parallel(args):
 
 
 def bad_input(args):
-    good = "field round_jet.jet origin 0.075 -0.09 -0.02 direction 0 0 1"
+    good = "field round_jet.jet origin 0.075 -0.09 -0.02 direction 0 0 1 pitch 0.01125 valves 16"
     files = bar_scene_inputs(args)
     bad = os.path.join(staged(args, "bad"), "bad.jet")
     with open(bad, "w") as f:
@@ -237,26 +237,28 @@ def bad_input(args):
         f.write("format sorter-jet-field 1\nspacing 0.002\norigin 0 0 0\nsize 500 500 200\ncells 1\n0 0 0 0 0 1\n")
     cases = [
         (good + " colour red", "unknown keyword 'colour'"),
-        ("origin 0 0 0 direction 0 0 1", "keyword 'field FILE' is required"),
-        ("field none.jet origin 0 0 0 direction 0 0 1", "none.jet: cannot open the jet field file"),
+        ("field round_jet.jet origin 0.075 -0.09 -0.02 direction 0 0 1 valves 16",
+         "keywords 'pitch p' and 'valves N' are required (the scene's valves)"),
+        ("origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16", "keyword 'field FILE' is required"),
+        ("field none.jet origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16", "none.jet: cannot open the jet field file"),
         (good + " pitch 1cm", "pitch expects a number, got '1cm'"),
-        ("field round_jet.jet origin 0 0 0 direction 0 1 1", "the jet direction must be perpendicular to the bar axis"),
+        ("field round_jet.jet origin 0 0 0 direction 0 1 1 pitch 0.01125 valves 16", "the jet direction must be perpendicular to the bar axis"),
         (good + " open 16 0.0 0.01", "open 16: valve 16 does not exist (valves 0 to 15)"),
         (good + " shape type 1 0.004 1.3 1.0", "shape type 1: the sphericity must lie in (0, 1]"),
         (good + " shape type 2 0.004 0.9 1.0", "shape type 2: expected an atom type 1..1"),
         (good + " overlap max", "overlap expects 'sum' or 'largest', got 'max'"),
         # The data lines are read at the first opening: the error comes then, with file and line.
-        ("field bad.jet origin 0 0 0 direction 0 0 1 open 0 0 1",
+        ("field bad.jet origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16 open 0 0 1",
          "bad.jet:6: expected a velocity component [m/s] (a finite number), found 'nan'"),
-        ("field huge.jet origin 0 0 0 direction 0 0 1",
+        ("field huge.jet origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16",
          "huge.jet:5: 'cells 5000000' announces more data lines than the file holds: only 1 bytes follow, "
          "room for at most 0 (a data line takes at least 12 bytes"),
-        ("field vast.jet origin 0 0 0 direction 0 0 1", "vast.jet:4: the box of 50000000 cubes is too large (at most 10000000)"),
+        ("field vast.jet origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16", "vast.jet:4: the box of 50000000 cubes is too large (at most 10000000)"),
     ]
     sr.check_bad_arguments(args, HERE, "in.bad", "sorter/nozzlebar", cases, files=files + (bad, huge, vast))
     # No valve opens: the bad data lines are never read (a scene without jets loads no field).
     _, screen = sr.run_scene(args, HERE, "in.bad", "bad_never_opened", files=(bad,),
-                             variables=dict(arguments="field bad.jet origin 0 0 0 direction 0 0 1"))
+                             variables=dict(arguments="field bad.jet origin 0 0 0 direction 0 0 1 pitch 0.01125 valves 16"))
     sr.check("loaded jet field" not in screen, "the field was loaded although no valve opens")
     print("no opening: the run ends normally and the field's data lines are never read")
     # The fix-order trap: defined after fix multisphere, its forces would miss half a kick.

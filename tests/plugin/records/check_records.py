@@ -31,7 +31,7 @@ from sorter_eval.tables import read_table  # noqa: E402
 # style: (fix command with its file, the file's name)
 RECORDS = {
     "crossings": ("fix crossings all sorter/crossings x 0.0 0.03 file {}", "crossings.csv"),
-    "predict": ("fix predict all sorter/predict idealcv file {} bar 0.03", "predictions.csv"),
+    "predict": ("fix predict all sorter/predict idealcv file {} bar 0.03 nozzles 1 -0.05 0.05", "predictions.csv"),
     "departures": ("fix departures all sorter/departures x 0.0 file {}", "departures.csv"),
     "separation": ("fix separation all sorter/separation file {} splitter 0.03 0 0 1 0 0 catch_z -0.04",
                    "separation.csv"),

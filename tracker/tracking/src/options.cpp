@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sorter/tracking/options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <fstream>
@@ -181,6 +182,19 @@ const std::vector<OptionSpec>& option_table() {
   return table;
 }
 
+// The scene's geometry: no default, every run names it (scripts/make-geometry writes them all
+// into the scene's tracker.args). --window-x-max defaults to --belt-end-x.
+const std::vector<std::string>& scene_options() {
+  static const std::vector<std::string> names = {"--bar-x", "--aim-z", "--jet-dir-x", "--jet-dir-z", "--belt-end-x",
+                                                 "--release-z", "--nozzles", "--y-min", "--y-max", "--belt-speed"};
+  return names;
+}
+
+bool is_scene_option(const std::string& name) {
+  const auto& names = scene_options();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 const OptionSpec* find_option(const std::string& name) {
   for (const OptionSpec& spec : option_table()) {
     if (name == spec.name) return &spec;
@@ -268,9 +282,15 @@ std::string usage_text() {
     if (left.size() < 28) left.resize(28, ' ');
     out << left << spec.help;
     if (spec.range) out << " (" << spec.range->text(spec.value_name) << ")";
-    out << " [" << spec.default_text(defaults) << "]\n";
+    out << " [" << (is_scene_option(spec.name) ? std::string("the scene's")
+                    : std::string(spec.name) == "--window-x-max" ? std::string("--belt-end-x")
+                                                                  : spec.default_text(defaults))
+        << "]\n";
   }
-  out << "\nBetween options: --window-x-max <= --belt-end-x < --bar-x (the window ends at or before the\n"
+  out << "\nThe scene's geometry has no default: every run gives";
+  for (const std::string& name : scene_options()) out << " " << name;
+  out << "\n(scripts/make-geometry writes them for a scene into its tracker.args: @RUN/geometry/tracker.args).\n"
+         "\nBetween options: --window-x-max <= --belt-end-x < --bar-x (the window ends at or before the\n"
          "belt end, the jets lie behind it); the release point (--belt-end-x, --release-z) lies before\n"
          "the jets' plane; --y-min < --y-max; --neighbor-radius <= the valve pitch\n"
          "(--y-max - --y-min) / --nozzles.\n"
@@ -280,7 +300,7 @@ std::string usage_text() {
          "an option of such a file given again with another value is refused (exit status 2).\n"
          "The valves are timed for each body's crossing of the plane that holds the jets' axes: it\n"
          "rides the belt at its filtered velocity to --belt-end-x, then falls freely from --release-z\n"
-         "(docs/separation.md); with vertical jets (the default) that is the plane x = --bar-x.\n"
+         "(docs/separation.md); with vertical jets (--jet-dir-x 0) that is the plane x = --bar-x.\n"
          "\nExit status: 0 done; 1 the run stopped (bad input, a timeout, an exchange directory of an\n"
          "earlier run); 2 a bad command line (an unknown option, a value outside its range, options\n"
          "that contradict each other).\n";
@@ -357,6 +377,14 @@ DaemonOptions parse_command_line(const std::vector<std::string>& given) {
   }
   if (positional.size() != 2) throw UsageError("expected exactly one directory after " + positional[0]);
   options.directory = positional[1];
+  std::string missing;
+  for (const std::string& name : scene_options())
+    if (!first_value.count(name)) missing += " " + name;
+  if (!missing.empty()) {
+    throw UsageError("the scene's geometry is missing:" + missing +
+                     " (it has no default; scripts/make-geometry writes it for a scene: @RUN/geometry/tracker.args)");
+  }
+  if (!first_value.count("--window-x-max")) options.tracker.management.window_x_max = options.tracker.flight.belt_end_x;
   check_geometry(options.tracker);
   return options;
 }

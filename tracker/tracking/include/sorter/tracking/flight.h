@@ -6,16 +6,20 @@
 
 #include <optional>
 
+#include "sorter/tracking/unset.h"
+
 namespace sorter::tracking {
 
 /// The surface the valves blow in: the plane that holds every jet's axis. The bar runs along y,
 /// so the plane is the line through (x, z) along the jets' unit direction (dir_x, dir_z), swept
 /// along y. Vertical jets, dir = (0, 1), make it the plane x = const of the paper's prediction.
 struct JetPlane {
-  double x = 0.075;   ///< where the jets' axes meet the scene's mean flight path [m]
-  double z = 0.0;     ///< height of that point [m]; irrelevant for vertical jets
-  double dir_x = 0.0; ///< the jets' direction in the x-z plane (any length), blowing upwards
-  double dir_z = 1.0;
+  // The scene's, no default (scripts/make-geometry writes them: tracker.args); NaN until set,
+  // which validate() refuses.
+  double x = unset;      ///< where the jets' axes meet the scene's mean flight path [m]
+  double z = unset;      ///< height of that point [m]; irrelevant for vertical jets
+  double dir_x = unset;  ///< the jets' direction in the x-z plane (any length), blowing upwards
+  double dir_z = unset;
 
   /// > 0 beyond the jets (downstream), < 0 before them: the distance [m] times |dir|.
   double signed_distance(double px, double pz) const noexcept { return dir_z * (px - x) - dir_x * (pz - z); }
@@ -42,8 +46,8 @@ std::optional<FlightState> meet_jet_plane(const FlightState& start, const JetPla
 /// jets' aim point).
 struct BeltFlight {
   JetPlane jets;
-  double belt_end_x = 0.0;  ///< [m]
-  double release_z = 0.0;   ///< [m]
+  double belt_end_x = unset;  ///< [m]
+  double release_z = unset;   ///< [m]
   double gravity = 9.81;    ///< [m/s^2], along -z
 
   /// Throws std::invalid_argument for a non-finite value, gravity < 0 or jets.validate().

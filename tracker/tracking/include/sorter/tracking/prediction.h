@@ -12,9 +12,10 @@ namespace sorter::tracking {
 
 /// The valves across the belt; where along the flight they blow is the BeltFlight's jets.
 struct NozzleBar {
-  double y_min = -0.09; ///< first valve's left border [m]
-  double y_max = 0.09;  ///< last valve's right border [m]
-  int nozzles = 16;
+  // The scene's, no default (tracker.args); unset until given, which the scheduler refuses.
+  double y_min = unset;  ///< first valve's left border [m]
+  double y_max = unset;  ///< last valve's right border [m]
+  int nozzles = 0;
 
   double pitch() const { return (y_max - y_min) / nozzles; }
   /// floor((y - y_min) / pitch), clamped to 0 .. nozzles-1. Throws std::invalid_argument for a

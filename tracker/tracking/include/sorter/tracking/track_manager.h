@@ -7,14 +7,15 @@
 #include <vector>
 
 #include "sorter/tracking/kalman_filter.h"
+#include "sorter/tracking/unset.h"
 
 namespace sorter::tracking {
 
 struct TrackManagementParameters {
   int confirm_hits = 3;          ///< measurements before a tentative track is confirmed
   int max_misses = 3;            ///< consecutive misses after which a confirmed track is dropped
-  double window_x_max = 0.0;     ///< downstream edge of the camera window [m] (belt end)
-  double belt_speed = 1.1;       ///< initial velocity guess along x [m/s]
+  double window_x_max = unset;   ///< downstream edge of the camera window [m] (the scene's)
+  double belt_speed = unset;     ///< initial velocity guess along x [m/s] (the scene's belt)
   double initial_speed_sigma_x = 0.3;  ///< uncertainty of that guess [m/s]
   double initial_speed_sigma_y = 0.1;  ///< uncertainty of the initial vy = 0 [m/s]
   int speed_history = 32;        ///< confirmed exits whose median vx becomes the new guess
