@@ -51,7 +51,7 @@ endif()
 # build/bin holds the project's programs by name, for the scripts (scripts/sorter_cases/programs.py)
 # and for a user's PATH: `. build/sorter-env.sh` puts build/bin and scripts/ on it.
 set(sorter_programs sorter-tracker)
-foreach(optional sorter-liggghts sorter-bench-tracker)
+foreach(optional sorter-liggghts sorter-bench-tracker sorter-bench-drag)
   if(TARGET ${optional})
     list(APPEND sorter_programs ${optional})
   endif()
