@@ -48,15 +48,11 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
     } else if (args.is(iarg, "flush")) {
       flush_every_ = args.steps(iarg + 1, "flush");
       iarg += 2;
-    } else if (args.is(iarg, "hold_max")) {
-      hold_max_ = args.number(iarg + 1, "hold_max");
-      if (!(hold_max_ >= 0.0) || !std::isfinite(hold_max_))
-        args.fail(("hold_max expects a time >= 0, got '" + std::string(arg[iarg + 1]) + "'").c_str());
-      iarg += 2;
-    } else if (args.is(iarg, "settle")) {
-      settle_ = args.number(iarg + 1, "settle");
-      if (!(settle_ >= 0.0) || !std::isfinite(settle_))
-        args.fail(("settle expects a time >= 0, got '" + std::string(arg[iarg + 1]) + "'").c_str());
+    } else if (args.is(iarg, "hold_max") || args.is(iarg, "settle")) {
+      const double time = args.number(iarg + 1, arg[iarg]);
+      if (!(time >= 0.0) || !std::isfinite(time))
+        args.fail((std::string(arg[iarg]) + " expects a time >= 0, got '" + arg[iarg + 1] + "'").c_str());
+      (args.is(iarg, "hold_max") ? hold_max_ : settle_) = time;
       iarg += 2;
     } else if (args.is(iarg, "contacts")) {
       contacts_name = args.text(iarg + 1, "contacts", "a file name");
