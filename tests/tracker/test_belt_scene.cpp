@@ -21,6 +21,7 @@ namespace {
 struct Deviations {
   std::vector<double> tracking_time_ms, tracking_y_mm, line_scan_time_ms, line_scan_y_mm;
   long predictions = 0, matched_particles = 0, crossed_particles = 0, wrong_color = 0, duplicates = 0;
+  double measurement_sigma = 0.0;  ///< the tracker's at the end [m]
 };
 
 Deviations run_scene(const BeltSceneParameters& p, TrackerParameters tracker_parameters) {
@@ -43,6 +44,7 @@ Deviations run_scene(const BeltSceneParameters& p, TrackerParameters tracker_par
       out.tracking_y_mm.push_back((s.y_bar - prediction.y_bar) * 1e3);
     }
   }
+  out.measurement_sigma = tracker.measurement_sigma();
   // Line scan: exact belt-end crossing, every particle at the preliminary run's mean speed.
   const double v_pr = testing::mean_end_speed(scene);
   const double last_frame_time = scene.frames.back().time;
@@ -82,23 +84,42 @@ double share(long part, const Deviations& d) {
 TEST_CASE("tracking predicts the nozzle-bar time far better than line scan", "[scene]") {
   BeltSceneParameters p;
   p.seed = 11;
+  // The paper's filter: constant velocity, told the camera's noise.
+  TrackerParameters cv = testing::test_scene();
+  cv.motion.kind = MotionModelKind::constant_velocity;
+  cv.motion.measurement.sigma = p.noise_sigma;
+  cv.estimate_measurement_noise = false;
+  const Deviations paper = run_scene(p, cv);
+  report("base, cv", paper);
   const Deviations d = run_scene(p, testing::test_scene());
-  report("base", d);
+  report("base, imm (default)", d);
 
-  REQUIRE(d.crossed_particles > 800);
-  // Nearly every particle gets exactly one prediction, with its own colour.
-  CHECK(share(d.matched_particles, d) >= 0.97);
-  CHECK(share(d.duplicates, d) <= 0.01);
-  CHECK(share(d.wrong_color, d) <= 0.01);
-
-  const auto tracking = box_statistics(d.tracking_time_ms);
-  const auto line_scan = box_statistics(d.line_scan_time_ms);
-  CHECK(tracking.iqr * 4.0 < line_scan.iqr);
-  CHECK(std::fabs(tracking.median) < 0.5);
-  // The paper's tracking range is about +-1.4 ms, line scan about +-8 ms.
-  CHECK(tracking.whisker_low > -1.4);
-  CHECK(tracking.whisker_high < 1.4);
-  CHECK(box_statistics(d.tracking_y_mm).iqr * 4.0 < box_statistics(d.line_scan_y_mm).iqr);
+  for (const Deviations* run : {&paper, &d}) {
+    REQUIRE(run->crossed_particles > 800);
+    // Nearly every particle gets exactly one prediction, with its own colour.
+    CHECK(share(run->matched_particles, *run) >= 0.97);
+    CHECK(share(run->duplicates, *run) <= 0.01);
+    CHECK(share(run->wrong_color, *run) <= 0.01);
+    const auto tracking = box_statistics(run->tracking_time_ms);
+    CHECK(tracking.iqr * 4.0 < box_statistics(run->line_scan_time_ms).iqr);
+    CHECK(std::fabs(tracking.median) < 0.5);
+    CHECK(box_statistics(run->tracking_y_mm).iqr * 4.0 < box_statistics(run->line_scan_y_mm).iqr);
+  }
+  // The paper's tracking range is about +-1.4 ms (line scan about +-8 ms), with its model.
+  const auto cv_time = box_statistics(paper.tracking_time_ms);
+  CHECK(cv_time.whisker_low > -1.4);
+  CHECK(cv_time.whisker_high < 1.4);
+  // The defaults (imm, the noise estimated) no worse than the paper's filter by more than the
+  // time the camera's 0.1 mm centroid error is worth at belt speed (0.09 ms): this scene's
+  // bodies relax smoothly, there is no manoeuvre for the second model to catch.
+  const auto imm_time = box_statistics(d.tracking_time_ms);
+  const double noise_ms = p.noise_sigma / p.belt_speed * 1e3;
+  CHECK(imm_time.iqr < cv_time.iqr + noise_ms);
+  // It found the camera's noise by itself (the smooth relaxation adds about 1 % to it).
+  CHECK(d.measurement_sigma == Approx(p.noise_sigma).epsilon(0.05));
+  CHECK(paper.measurement_sigma == p.noise_sigma);
+  CHECK(imm_time.whisker_low > cv_time.whisker_low - noise_ms);
+  CHECK(imm_time.whisker_high < cv_time.whisker_high + noise_ms);
 }
 
 TEST_CASE("tracking keeps its advantage on a crowded belt with missed detections", "[scene]") {
@@ -110,6 +131,7 @@ TEST_CASE("tracking keeps its advantage on a crowded belt with missed detections
   p.noise_sigma = 2e-4;
   const Deviations d = run_scene(p, testing::test_scene());
   report("crowded", d);
+  CHECK(d.measurement_sigma == Approx(p.noise_sigma).epsilon(0.05));  // wrong associations included
   REQUIRE(d.crossed_particles > 2000);
   CHECK(share(d.matched_particles, d) >= 0.9);
   CHECK(share(d.duplicates, d) <= 0.01);

@@ -47,7 +47,12 @@ TEST_CASE("the scene's geometry has no default; the rest are the paper's base ca
   CHECK(o.tracker.management.window_x_max == -0.002);  // the window ends at the belt end unless told
   CHECK(o.tracker.valves.duration == 0.005);
   CHECK(o.tracker.valves.eject_color == 1);
-  CHECK(o.tracker.measurement.sigma == 3e-4);
+  CHECK(o.tracker.motion.measurement.sigma == 3e-4);  // the estimate's prior
+  CHECK(o.tracker.estimate_measurement_noise);
+  CHECK(o.tracker.motion.kind == MotionModelKind::interacting_multiple_model);
+  CHECK(o.tracker.motion.manoeuvre.acceleration_density == 10.0);
+  CHECK(o.tracker.motion.manoeuvre.quiet_time == 0.3);
+  CHECK(o.tracker.motion.manoeuvre.manoeuvre_time == 0.02);
   CHECK(o.tracker.association.miss_cost == Approx(o.tracker.association.gate / 2));
   CHECK(o.timeout == 60.0);
   CHECK(o.predictions_path.empty());
@@ -71,9 +76,10 @@ TEST_CASE("options are parsed in both spellings", "[options]") {
   CHECK(o.tracker.valves.eject_color == 2);
   CHECK(o.tracker.association.gate == 9.0);
   CHECK(o.tracker.association.birth_cost == 4.5);  // follows the gate
-  CHECK(o.tracker.measurement.sigma == 2e-4);
-  CHECK(o.tracker.motion.acceleration_density_x == 0.5);
-  CHECK(o.tracker.motion.acceleration_density_y == 0.25);
+  CHECK(o.tracker.motion.measurement.sigma == 2e-4);
+  CHECK_FALSE(o.tracker.estimate_measurement_noise);  // a number is the camera's: fixed
+  CHECK(o.tracker.motion.steady.acceleration_density_x == 0.5);
+  CHECK(o.tracker.motion.steady.acceleration_density_y == 0.25);
   CHECK(o.predictions_path == "p.csv");
   CHECK(o.commands_path == "c.csv");
   CHECK(o.timeout == 5.0);
@@ -140,10 +146,30 @@ TEST_CASE("bad command lines are refused with the offending argument", "[options
   CHECK(parse({"serve", "d", "--help"}).mode == Mode::help);
 }
 
+TEST_CASE("the motion model and the measurement noise", "[options]") {
+  const DaemonOptions cv = parse({"replay", "d", "--motion-model", "cv", "--measurement-sigma", "1e-5"});
+  CHECK(cv.tracker.motion.kind == MotionModelKind::constant_velocity);
+  CHECK(cv.tracker.motion.measurement.sigma == 1e-5);
+  const DaemonOptions imm = parse({"replay", "d", "--measurement-sigma", "1e-5", "--measurement-sigma", "auto",
+                                   "--manoeuvre-density", "3", "--quiet-time", "0.5", "--manoeuvre-time", "0.01"});
+  CHECK(imm.tracker.estimate_measurement_noise);  // the last one given wins
+  CHECK(imm.tracker.motion.measurement.sigma == 3e-4);
+  CHECK(imm.tracker.motion.manoeuvre.acceleration_density == 3.0);
+  CHECK(imm.tracker.motion.manoeuvre.quiet_time == 0.5);
+  CHECK(imm.tracker.motion.manoeuvre.manoeuvre_time == 0.01);
+  CHECK_THROWS_WITH(parse({"replay", "d", "--motion-model", "ca"}),
+                    Catch::Equals("option --motion-model NAME: expected cv or imm, found 'ca'"));
+  CHECK_THROWS_WITH(parse({"replay", "d", "--measurement-sigma", "nan"}),
+                    Catch::Contains("expected 'auto' or a finite number 1e-9 <= M <= 0.01, found 'nan'"));
+  CHECK_THROWS_WITH(parse({"replay", "d", "--quiet-time", "0"}), Catch::Contains("0 < S <= 1e6"));
+  CHECK_THROWS_WITH(parse({"replay", "d", "--manoeuvre-density", "-1"}), Catch::Contains("0 <= Q <= 1e6"));
+}
+
 TEST_CASE("help lists every option with its default", "[options]") {
   const std::string help = usage_text();
   for (const char* option : {"--bar-x", "--window-x-max", "--nozzles", "--y-min", "--y-max", "--duration",
                              "--eject-color", "--measurement-sigma", "--accel-density-x", "--accel-density-y",
+                             "--motion-model", "--manoeuvre-density", "--quiet-time", "--manoeuvre-time",
                              "--gate", "--predictions", "--commands", "--timeout"}) {
     CHECK_THAT(help, Catch::Contains(option));
   }
@@ -184,6 +210,9 @@ const std::vector<RangeCase> range_cases = {
     {"--measurement-sigma", "1e-9", "0.01", "9e-10", "0.0101", {}},
     {"--accel-density-x", "0", "1e6", "-1e-9", "1.000001e6", {}},
     {"--accel-density-y", "0", "1e6", "-1e-9", "1.000001e6", {}},
+    {"--manoeuvre-density", "0", "1e6", "-1e-9", "1.000001e6", {}},
+    {"--quiet-time", "1e-9", "1e6", "0", "1.000001e6", {}},
+    {"--manoeuvre-time", "1e-9", "1e6", "0", "1.000001e6", {}},
     {"--belt-speed", "1e-9", "1000", "0", "1000.001", {}},
     {"--init-speed-sigma-x", "1e-9", "1000", "0", "1000.001", {}},
     {"--init-speed-sigma-y", "1e-9", "1000", "0", "1000.001", {}},

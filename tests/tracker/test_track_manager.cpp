@@ -10,8 +10,8 @@ using namespace sorter::tracking;
 
 namespace {
 
-const KalmanFilter& filter() {
-  static const KalmanFilter instance(ConstantVelocityModel{}, PositionMeasurementModel{});
+const MotionFilter& filter() {
+  static const ConstantVelocityFilter instance(ConstantVelocityModel{}, PositionMeasurementModel{});
   return instance;
 }
 
@@ -43,9 +43,9 @@ TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its la
   REQUIRE(manager.tracks().size() == 1);
   const Track& born = manager.tracks()[0];
   CHECK_FALSE(born.confirmed);
-  CHECK(born.estimate.mean(1) == Approx(1.1));  // the belt-speed guess
-  CHECK(born.estimate.mean(3) == 0.0);
-  CHECK(born.estimate.covariance(1, 1) == Approx(0.3 * 0.3));
+  CHECK(born.state.estimate.mean(1) == Approx(1.1));  // the belt-speed guess
+  CHECK(born.state.estimate.mean(3) == 0.0);
+  CHECK(born.state.estimate.covariance(1, 1) == Approx(0.3 * 0.3));
 
   step(manager, 1, 0.005, {at(-0.0445, 0.01, 1), at(-0.09, 0.0)}, {0, -1}, exited);
   REQUIRE(manager.tracks().size() == 2);
@@ -92,11 +92,11 @@ TEST_CASE("a missed track predicted beyond the window edge exits with its last f
   std::vector<Track> exited;
   step(manager, 0, 0.000, {at(-0.008, 0.02, 1)}, {-1}, exited);
   step(manager, 1, 0.005, {at(-0.0025, 0.02, 1)}, {0}, exited);
-  const State last = manager.tracks()[0].estimate.mean;
+  const State last = manager.tracks()[0].state.estimate.mean;
   step(manager, 2, 0.010, {}, {}, exited);  // predicted at x = +0.003: it has left
   CHECK(manager.tracks().empty());
   REQUIRE(exited.size() == 1);
-  CHECK(exited[0].estimate.mean == last);
+  CHECK(exited[0].state.estimate.mean == last);
   CHECK(exited[0].last_time == 0.005);
   CHECK(exited[0].last_frame == 1);
   // The exit's vx is the new speed guess (median of one).

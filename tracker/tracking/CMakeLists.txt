@@ -2,6 +2,9 @@
 # The tracker: one component per job (docs/tracker.md, paper section 2.2), then the daemon.
 add_library(sorter_tracking STATIC
   src/kalman_filter.cpp
+  src/measurement_noise.cpp
+  src/motion_filter.cpp
+  src/imm_filter.cpp
   src/assignment.cpp
   src/coincidence.cpp
   src/association.cpp

@@ -132,6 +132,7 @@ RunSummary run_serve(const DaemonOptions& options) {
       account(summary, *frame, result);
     }
     summary.live_tracks_at_end = static_cast<long>(tracker.tracks().size());
+    summary.measurement_sigma = tracker.measurement_sigma();
   } catch (const std::exception& error) {
     throw RunError(error.what(), summary);
   }
@@ -152,6 +153,7 @@ RunSummary run_replay(const DaemonOptions& options) {
       account(summary, frame, result);
     }
     summary.live_tracks_at_end = static_cast<long>(tracker.tracks().size());
+    summary.measurement_sigma = tracker.measurement_sigma();
   } catch (const std::exception& error) {
     throw RunError(error.what(), summary);
   }
@@ -162,7 +164,8 @@ std::string describe(const RunSummary& s) {
   return std::to_string(s.frames) + " frames, " + std::to_string(s.detections) + " detections, " +
          std::to_string(s.predictions) + " predictions, " + std::to_string(s.commands) + " valve commands, " +
          std::to_string(s.unpredictable_exits) + " exits too slow to predict, " + std::to_string(s.merged_detections) +
-         " coincident detections merged, " + std::to_string(s.live_tracks_at_end) + " tracks still in the window at the end";
+         " coincident detections merged, " + std::to_string(s.live_tracks_at_end) + " tracks still in the window at the end, measurement sigma " +
+         exchange::short_number(s.measurement_sigma) + " m";
 }
 
 }  // namespace sorter::tracking

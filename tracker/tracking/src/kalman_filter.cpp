@@ -48,9 +48,14 @@ KalmanFilter::KalmanFilter(ConstantVelocityModel motion, PositionMeasurementMode
       !std::isfinite(motion_.acceleration_density_x) || !std::isfinite(motion_.acceleration_density_y)) {
     throw std::invalid_argument("process noise densities must be finite and >= 0");
   }
-  if (!(measurement_.sigma > 0.0) || !std::isfinite(measurement_.sigma)) {
+  set_measurement_sigma(measurement_.sigma);
+}
+
+void KalmanFilter::set_measurement_sigma(double sigma) {
+  if (!(sigma > 0.0) || !std::isfinite(sigma)) {
     throw std::invalid_argument("measurement noise sigma must be finite and > 0");
   }
+  measurement_.sigma = sigma;
 }
 
 Estimate KalmanFilter::predict(const Estimate& estimate, double dt) const {

@@ -39,6 +39,9 @@ constexpr double max_length = 1e6;  // m
 constexpr double max_speed = 1e3;   // m/s
 const Range any_length{-max_length, max_length};
 const Range positive_speed{0.0, max_speed, true};
+// A sigma below 1 nm would square to nothing against the coordinates; one above a valve's pitch
+// cannot sort.
+const Range measurement_sigma_range{1e-9, 0.01};
 
 struct OptionSpec {
   const char* name;
@@ -137,14 +140,47 @@ const std::vector<OptionSpec>& option_table() {
       number_option("--neighbor-radius", "M", [](auto& o) -> auto& { return o.tracker.valves.neighbor_radius; },
                     Range{0.0, max_length},
                     "also open the neighbouring valve when the predicted y is within M of a valve border (0: off)"),
-      // Filter. A sigma below 1 nm would square to nothing against the coordinates; one above a
-      // valve's pitch cannot sort.
-      number_option("--measurement-sigma", "M", [](auto& o) -> auto& { return o.tracker.measurement.sigma; },
-                    Range{1e-9, 0.01}, "standard deviation of a measured centre, per axis (a realistic camera's)"),
-      number_option("--accel-density-x", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_x; },
-                    Range{0.0, 1e6}, "white-noise acceleration spectral density along x [m^2/s^3]"),
-      number_option("--accel-density-y", "Q", [](auto& o) -> auto& { return o.tracker.motion.acceleration_density_y; },
-                    Range{0.0, 1e6}, "white-noise acceleration spectral density along y [m^2/s^3]"),
+      // Filter.
+      OptionSpec{"--measurement-sigma", "M", measurement_sigma_range,
+                 [](const DaemonOptions& o) {
+                   return o.tracker.estimate_measurement_noise ? std::string("auto")
+                                                                : number_text(o.tracker.motion.measurement.sigma);
+                 },
+                 [](DaemonOptions& o, const std::string& v) {
+                   o.tracker.estimate_measurement_noise = v == "auto";
+                   if (v == "auto") {
+                     o.tracker.motion.measurement.sigma = MeasurementNoiseParameters{}.prior_sigma;
+                     return;
+                   }
+                   try {
+                     o.tracker.motion.measurement.sigma = parse_number("--measurement-sigma", "M", measurement_sigma_range, v);
+                   } catch (const UsageError&) {
+                     refuse("--measurement-sigma", "M", "'auto' or a finite number", measurement_sigma_range, v);
+                   }
+                 },
+                 "standard deviation of a measured centre per axis [m]: the camera's, when known; 'auto' estimates it "
+                 "online from every confirmed track's successive measurements (starting from 0.0003)"},
+      OptionSpec{"--motion-model", "NAME", std::nullopt,
+                 [](const DaemonOptions& o) { return std::string(motion_model_name(o.tracker.motion.kind)); },
+                 [](DaemonOptions& o, const std::string& v) {
+                   try {
+                     o.tracker.motion.kind = motion_model_from_name(v);
+                   } catch (const std::invalid_argument&) {
+                     throw UsageError("option --motion-model NAME: expected cv or imm, found '" + v + "'");
+                   }
+                 },
+                 "cv: constant velocity; imm: constant velocity mixed with a manoeuvring model (docs/tracker.md)"},
+      number_option("--accel-density-x", "Q", [](auto& o) -> auto& { return o.tracker.motion.steady.acceleration_density_x; },
+                    Range{0.0, 1e6}, "white-noise acceleration spectral density along x of the steady (cv) model [m^2/s^3]"),
+      number_option("--accel-density-y", "Q", [](auto& o) -> auto& { return o.tracker.motion.steady.acceleration_density_y; },
+                    Range{0.0, 1e6}, "white-noise acceleration spectral density along y of the steady (cv) model [m^2/s^3]"),
+      number_option("--manoeuvre-density", "Q",
+                    [](auto& o) -> auto& { return o.tracker.motion.manoeuvre.acceleration_density; }, Range{0.0, 1e6},
+                    "imm: white-noise acceleration density of the manoeuvring model, both axes [m^2/s^3]"),
+      number_option("--quiet-time", "S", [](auto& o) -> auto& { return o.tracker.motion.manoeuvre.quiet_time; },
+                    Range{0.0, 1e6, true}, "imm: mean time a body moves steadily before a manoeuvre [s]"),
+      number_option("--manoeuvre-time", "S", [](auto& o) -> auto& { return o.tracker.motion.manoeuvre.manoeuvre_time; },
+                    Range{0.0, 1e6, true}, "imm: mean duration of a manoeuvre [s]"),
       number_option("--belt-speed", "V", [](auto& o) -> auto& { return o.tracker.management.belt_speed; },
                     positive_speed, "initial vx of new tracks until confirmed tracks have exited [m/s]"),
       number_option("--init-speed-sigma-x", "V",

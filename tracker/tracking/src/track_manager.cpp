@@ -33,6 +33,14 @@ void Track::vote(int color) {
   color_votes.emplace_back(color, 1);
 }
 
+void Track::remember(double t, const Position& z) {
+  if (recent_count == static_cast<int>(recent.size())) {
+    std::rotate(recent.begin(), recent.begin() + 1, recent.end());
+    --recent_count;
+  }
+  recent[static_cast<std::size_t>(recent_count++)] = {t, z};
+}
+
 int Track::majority_color() const {
   int best = -1, best_count = 0;
   for (const auto& [c, count] : color_votes) {
@@ -44,7 +52,7 @@ int Track::majority_color() const {
   return best;
 }
 
-TrackManager::TrackManager(TrackManagementParameters parameters, const KalmanFilter& filter)
+TrackManager::TrackManager(TrackManagementParameters parameters, const MotionFilter& filter)
     : parameters_(parameters), filter_(filter), speed_(parameters.belt_speed, parameters.speed_history) {
   if (parameters_.confirm_hits < 1) throw std::invalid_argument("confirm hits must be >= 1");
   if (parameters_.max_misses < 0) throw std::invalid_argument("max misses must be >= 0");
@@ -58,7 +66,7 @@ const std::vector<Innovation>& TrackManager::predict(double time) {
   predicted_.resize(tracks_.size());
   innovations_.resize(tracks_.size());
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
-    predicted_[t] = filter_.predict(tracks_[t].estimate, time - tracks_[t].last_time);
+    predicted_[t] = filter_.predict(tracks_[t].state, time - tracks_[t].last_time);
     innovations_[t] = filter_.innovation(predicted_[t]);
   }
   return innovations_;
@@ -72,21 +80,22 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
     Track& track = tracks_[t];
     const int m = measurement_of_track[t];
     if (m >= 0) {
-      track.estimate = filter_.update(predicted_[t], innovations_[t], measurements[m].position);
+      track.state = filter_.update(predicted_[t], innovations_[t], measurements[m].position);
       track.last_time = time;
       track.last_frame = frame;
       track.last_row = measurements[m].row;
       ++track.hits;
       track.consecutive_misses = 0;
       track.vote(measurements[m].color);
+      track.remember(time, measurements[m].position);
       if (track.hits >= parameters_.confirm_hits) track.confirmed = true;
       survivors_.push_back(std::move(track));
       continue;
     }
     ++track.consecutive_misses;
-    if (predicted_[t].mean(0) > parameters_.window_x_max) {
+    if (predicted_[t].estimate.mean(0) > parameters_.window_x_max) {
       if (track.confirmed) {
-        speed_.add(track.estimate.mean(1));
+        speed_.add(track.state.estimate.mean(1));
         exited.push_back(std::move(track));
       }
       continue;
@@ -96,21 +105,24 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
   }
 
   const double vx = speed_.guess();
-  const double sigma2 = filter_.measurement().sigma * filter_.measurement().sigma;
+  const double sigma2 = filter_.measurement_sigma() * filter_.measurement_sigma();
   for (std::size_t m = 0; m < measurements.size(); ++m) {
     if (track_of_measurement[m] >= 0) continue;
     Track track;
     track.id = next_id_++;
-    track.estimate.mean << measurements[m].position.x(), vx, measurements[m].position.y(), 0.0;
-    track.estimate.covariance = Covariance::Zero();
-    track.estimate.covariance.diagonal() << sigma2, parameters_.initial_speed_sigma_x * parameters_.initial_speed_sigma_x,
+    Estimate initial;
+    initial.mean << measurements[m].position.x(), vx, measurements[m].position.y(), 0.0;
+    initial.covariance = Covariance::Zero();
+    initial.covariance.diagonal() << sigma2, parameters_.initial_speed_sigma_x * parameters_.initial_speed_sigma_x,
         sigma2, parameters_.initial_speed_sigma_y * parameters_.initial_speed_sigma_y;
+    track.state = filter_.start(initial);
     track.last_time = time;
     track.last_frame = frame;
     track.last_row = measurements[m].row;
     track.hits = 1;
     track.confirmed = parameters_.confirm_hits <= 1;
     track.vote(measurements[m].color);
+    track.remember(time, measurements[m].position);
     survivors_.push_back(std::move(track));
   }
   std::swap(tracks_, survivors_);

@@ -42,13 +42,25 @@ void require_camera_frame(const exchange::Frame& frame, std::optional<double> la
 
 Tracker::Tracker(const TrackerParameters& parameters)
     : parameters_(parameters),
-      filter_(parameters.motion, parameters.measurement),
+      filter_(make_motion_filter(parameters.motion)),
       association_(parameters.association),
-      manager_(parameters.management, filter_),
+      manager_(parameters.management, *filter_),
       valves_(parameters.valves, parameters.bar),
-      coincidence_(parameters.measurement.sigma * coincidence_fraction) {
+      coincidence_(parameters.motion.measurement.sigma * coincidence_fraction),
+      noise_(MeasurementNoiseParameters{parameters.motion.measurement.sigma}) {
   parameters_.flight.validate();
   if (!(parameters_.min_exit_speed > 0.0)) throw std::invalid_argument("minimum exit speed must be > 0");
+}
+
+// Confirmed tracks only: a tentative one may hold a wrong association. The filter takes the
+// new estimate from the next frame on.
+void Tracker::update_measurement_noise(long frame) {
+  bool changed = false;
+  for (const Track& track : manager_.tracks()) {
+    if (!track.confirmed || track.last_frame != frame || track.recent_count < 3) continue;
+    changed = noise_.add(track.recent[0], track.recent[1], track.recent[2]) || changed;
+  }
+  if (changed) filter_->set_measurement_sigma(noise_.sigma());
 }
 
 const FrameResult& Tracker::process(const exchange::Frame& frame) {
@@ -72,6 +84,7 @@ const FrameResult& Tracker::process(const exchange::Frame& frame) {
   exited_.clear();
   manager_.apply(frame.index, frame.time, measurements_, measurement_of_track, association_.track_of_measurement(),
                  exited_);
+  if (parameters_.estimate_measurement_noise) update_measurement_noise(frame.index);
 
   result_.frame = frame.index;
   result_.predictions.clear();
@@ -79,8 +92,8 @@ const FrameResult& Tracker::process(const exchange::Frame& frame) {
   result_.unpredictable_exits = 0;
   result_.merged_detections = static_cast<long>(frame.detections.size() - kept.size());
   for (const Track& track : exited_) {
-    const ExitState state{track.last_time, track.estimate.mean(0), track.estimate.mean(2), track.estimate.mean(1),
-                          track.estimate.mean(3)};
+    const State& mean = track.state.estimate.mean;
+    const ExitState state{track.last_time, mean(0), mean(2), mean(1), mean(3)};
     const std::optional<BarCrossing> crossing =
         predict_bar_crossing(state, parameters_.bar, parameters_.flight, parameters_.min_exit_speed);
     if (!crossing) {

@@ -40,6 +40,7 @@ struct RunSummary {
   long unpredictable_exits = 0;
   long merged_detections = 0;
   long live_tracks_at_end = 0;
+  double measurement_sigma = 0.0;  ///< the filter's at the end [m] (the estimate's, by default)
 };
 
 /// A run stopped on an error; what() holds the cause and says which outputs were kept.

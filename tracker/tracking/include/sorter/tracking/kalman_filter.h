@@ -59,6 +59,9 @@ public:
 
   const ConstantVelocityModel& motion() const noexcept { return motion_; }
   const PositionMeasurementModel& measurement() const noexcept { return measurement_; }
+  /// Replaces the measurement noise (an online estimate of it). Throws std::invalid_argument
+  /// unless sigma is finite and > 0.
+  void set_measurement_sigma(double sigma);
 
   /// x <- A x, P <- A P A^T + Q(dt).
   Estimate predict(const Estimate& estimate, double dt) const;

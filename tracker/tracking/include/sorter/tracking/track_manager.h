@@ -2,11 +2,13 @@
 // Track management: birth, confirmation, misses, deletion and exit from the camera window.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
 
-#include "sorter/tracking/kalman_filter.h"
+#include "sorter/tracking/measurement_noise.h"
+#include "sorter/tracking/motion_filter.h"
 #include "sorter/tracking/unset.h"
 
 namespace sorter::tracking {
@@ -39,7 +41,7 @@ private:
 
 struct Track {
   long id = 0;
-  Estimate estimate;        ///< filtered state at the last measurement
+  FilterState state;        ///< filtered state at the last measurement (state.estimate: [x, vx, y, vy])
   double last_time = 0.0;   ///< time of the last measurement [s]
   long last_frame = 0;      ///< frame of the last measurement
   int last_row = 0;         ///< 0-based data line of the last measurement in that frame
@@ -47,6 +49,11 @@ struct Track {
   int consecutive_misses = 0;
   bool confirmed = false;
   std::vector<std::pair<int, int>> color_votes;  ///< (colour class, measurements)
+  std::array<TimedPosition, 3> recent;  ///< the last three measurements, oldest first
+  int recent_count = 0;                 ///< how many of `recent` hold one (up to 3)
+
+  /// Appends a measurement to `recent`, dropping the oldest.
+  void remember(double t, const Position& z);
 
   void vote(int color);
   /// The colour seen most often; a tie goes to the smaller class number.
@@ -64,7 +71,7 @@ struct Measurement {
 /// decide, then apply() updates, misses, exits, deletions and births.
 class TrackManager {
 public:
-  TrackManager(TrackManagementParameters parameters, const KalmanFilter& filter);
+  TrackManager(TrackManagementParameters parameters, const MotionFilter& filter);
 
   const TrackManagementParameters& parameters() const noexcept { return parameters_; }
   const std::vector<Track>& tracks() const noexcept { return tracks_; }
@@ -83,10 +90,10 @@ public:
 
 private:
   TrackManagementParameters parameters_;
-  const KalmanFilter& filter_;
+  const MotionFilter& filter_;
   BeltSpeedEstimate speed_;
   std::vector<Track> tracks_;
-  std::vector<Estimate> predicted_;
+  std::vector<FilterState> predicted_;
   std::vector<Innovation> innovations_;
   std::vector<Track> survivors_;
   long next_id_ = 0;

@@ -3,6 +3,7 @@
 // prediction and valve scheduling, one frame at a time. Used alike by `serve` and `replay`.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,15 +13,16 @@
 #include "sorter/exchange/nozzle_file.h"
 #include "sorter/tracking/association.h"
 #include "sorter/tracking/coincidence.h"
-#include "sorter/tracking/kalman_filter.h"
+#include "sorter/tracking/measurement_noise.h"
+#include "sorter/tracking/motion_filter.h"
 #include "sorter/tracking/prediction.h"
 #include "sorter/tracking/track_manager.h"
 
 namespace sorter::tracking {
 
 struct TrackerParameters {
-  ConstantVelocityModel motion;
-  PositionMeasurementModel measurement;
+  MotionFilterParameters motion;  ///< motion.measurement.sigma: the camera's, or the estimate's prior
+  bool estimate_measurement_noise = true;  ///< estimate sigma online (MeasurementNoiseEstimator)
   AssociationParameters association;
   TrackManagementParameters management;
   NozzleBar bar;
@@ -83,14 +85,19 @@ public:
   const TrackManager& manager() const noexcept { return manager_; }
   const GlobalNearestNeighbour& association() const noexcept { return association_; }
   const TrackerParameters& parameters() const noexcept { return parameters_; }
+  /// The measurement noise the filter uses now [m]: the given one, or the current estimate.
+  double measurement_sigma() const { return filter_->measurement_sigma(); }
 
 private:
+  void update_measurement_noise(long frame);
+
   TrackerParameters parameters_;
-  KalmanFilter filter_;
+  std::unique_ptr<MotionFilter> filter_;
   GlobalNearestNeighbour association_;
   TrackManager manager_;
   ValveScheduler valves_;
   CoincidenceMerger coincidence_;
+  MeasurementNoiseEstimator noise_;
   std::optional<double> last_time_;
   std::vector<Position> detected_;  ///< every detection of the frame, by row
   std::vector<Measurement> measurements_;

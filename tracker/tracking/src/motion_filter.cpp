@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sorter/tracking/motion_filter.h"
+
+#include <stdexcept>
+
+#include "sorter/tracking/imm_filter.h"
+
+namespace sorter::tracking {
+
+ConstantVelocityFilter::ConstantVelocityFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement)
+    : filter_(motion, measurement) {}
+
+FilterState ConstantVelocityFilter::start(const Estimate& initial) const {
+  FilterState state;
+  state.estimate = initial;
+  return state;
+}
+
+FilterState ConstantVelocityFilter::predict(const FilterState& state, double dt) const {
+  FilterState out;
+  out.estimate = filter_.predict(state.estimate, dt);
+  return out;
+}
+
+Innovation ConstantVelocityFilter::innovation(const FilterState& predicted) const {
+  return filter_.innovation(predicted.estimate);
+}
+
+FilterState ConstantVelocityFilter::update(const FilterState& predicted, const Innovation& innovation,
+                                           const Position& z) const {
+  FilterState out;
+  out.estimate = filter_.update(predicted.estimate, innovation, z);
+  return out;
+}
+
+MotionModelKind motion_model_from_name(const std::string& name) {
+  if (name == "cv") return MotionModelKind::constant_velocity;
+  if (name == "imm") return MotionModelKind::interacting_multiple_model;
+  throw std::invalid_argument("unknown motion model '" + name + "' (expected cv or imm)");
+}
+
+const char* motion_model_name(MotionModelKind kind) {
+  return kind == MotionModelKind::constant_velocity ? "cv" : "imm";
+}
+
+std::unique_ptr<MotionFilter> make_motion_filter(const MotionFilterParameters& p) {
+  if (p.kind == MotionModelKind::constant_velocity) {
+    return std::make_unique<ConstantVelocityFilter>(p.steady, p.measurement);
+  }
+  return std::make_unique<InteractingMultipleModelFilter>(p.steady, p.manoeuvre, p.measurement);
+}
+
+}  // namespace sorter::tracking
