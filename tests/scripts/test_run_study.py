@@ -315,6 +315,10 @@ class RunStudy(unittest.TestCase):
             self.assertIn("--fork --var camera_noise 0.0003 --model", line)
         self.assertIn("crop-frames /r/base/1/frames", r.stdout)
         self.assertNotIn("--noise", r.stdout)  # the recording's own errors, not a second draw
+        # The replay is told the camera's noise the study knows (without it, it estimates it).
+        self.assertIn("replay /r/base/1/frames @/r/base/1/geometry/tracker.args --measurement-sigma 0.0003 ", r.stdout)
+        r = run("base", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertNotIn("--measurement-sigma", r.stdout)
         for bad in ("-0.001", "nan", "0.5"):
             r = run("base", "--camera-noise", bad, "--dry-run")
             self.assertIn("--camera-noise expects an SD in m", r.stderr, bad)

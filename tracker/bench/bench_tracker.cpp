@@ -160,11 +160,16 @@ TrackerParameters bench_scene() {
 int run_frames(double seconds) {
   const double frame_rate = 200.0;
   std::printf("# per-frame time of Tracker::process [ms], 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
-  std::printf("%9s | %9s %9s %9s %9s | %9s %9s %9s | %9s %11s %8s\n", "in_window", "wall_med", "wall_p90",
-              "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions", "cluster");
-  for (const int n : {50, 200, 1000, 5000}) {
+  std::printf("%5s %9s | %9s %9s %9s %9s | %9s %9s %9s | %9s %11s %8s\n", "model", "in_window", "wall_med",
+              "wall_p90", "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions",
+              "cluster");
+  // Both motion models on the same stream, one after the other: a side-by-side ratio.
+  for (const int n : {50, 200, 1000, 5000}) for (const MotionModelKind kind : {MotionModelKind::constant_velocity,
+                                                                              MotionModelKind::interacting_multiple_model}) {
     SteadyStream stream(n, 42);
-    Tracker tracker{bench_scene()};
+    TrackerParameters parameters = bench_scene();
+    parameters.motion.kind = kind;
+    Tracker tracker{parameters};
     std::vector<double> times, cpu_times, parse_times;
     long predictions = 0;
     int largest_cluster = 0;
@@ -191,7 +196,8 @@ int run_frames(double seconds) {
       mean_count += static_cast<double>(frame.detections.size());
     }
     mean_count /= static_cast<double>(times.size());
-    std::printf("%9.0f | %9.3f %9.3f %9.3f %9.3f | %9.3f %9.3f %9.3f | %9.3f %11ld %8d\n", mean_count,
+    std::printf("%5s %9.0f | %9.3f %9.3f %9.3f %9.3f | %9.3f %9.3f %9.3f | %9.3f %11ld %8d\n",
+                motion_model_name(kind), mean_count,
                 percentile(times, 0.5) * 1e3, percentile(times, 0.9) * 1e3, percentile(times, 0.99) * 1e3,
                 percentile(times, 1.0) * 1e3, percentile(cpu_times, 0.5) * 1e3, percentile(cpu_times, 0.99) * 1e3,
                 percentile(cpu_times, 1.0) * 1e3, percentile(parse_times, 0.5) * 1e3, predictions, largest_cluster);
