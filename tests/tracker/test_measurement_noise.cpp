@@ -28,6 +28,7 @@ MeasurementNoiseEstimator feed(double sigma, int triples, std::mt19937& rng,
       return TimedPosition{t, Position(-0.1 + velocity.x() * t + noise(rng), 0.02 + velocity.y() * t + noise(rng))};
     };
     estimator.add(measured(t1), measured(t2), measured(t3));
+    estimator.refresh();  // as the tracker does once per frame
   }
   return estimator;
 }
@@ -51,6 +52,7 @@ TEST_CASE("before enough samples the prior holds; exact centres give the floor",
   MeasurementNoiseParameters p;
   p.prior_sigma = 2e-4;
   p.min_samples = 200;
+  p.refresh_every = 1;
   CHECK(feed(1e-3, 99, rng, p).sigma() == 2e-4);  // 198 samples
   CHECK(feed(1e-3, 100, rng, p).sigma() == Approx(1e-3).epsilon(0.25));
   // Constant velocity measured exactly: the differences are round-off, far below the floor.
@@ -69,6 +71,7 @@ TEST_CASE("an accelerating body's difference is counted as noise, as worked out 
     const auto at = [&](double t) { return TimedPosition{t, Position(0.5 * a * t * t, 0.0)}; };
     const double t1 = 0.003 * k;
     e.add(at(t1), at(t1 + dt), at(t1 + 2 * dt));
+    e.refresh();
   }
   // The 20 y samples are zero and the 20 x samples equal: the element at n / 2 is an x sample.
   CHECK(e.sigma() == Approx(a * dt * dt / std::sqrt(6.0) / 0.6744897501960817).epsilon(1e-9));
@@ -88,9 +91,30 @@ TEST_CASE("rare outliers barely move the estimate", "[noise]") {
       return TimedPosition{s, Position(s + noise(rng) + wrong, noise(rng) + wrong)};
     };
     e.add(at(t), at(t + 0.005), at(t + 0.01));
+    e.refresh();
   }
   CHECK(e.sigma() > 3e-4);
   CHECK(e.sigma() < 3e-4 * 1.12);
+}
+
+TEST_CASE("the estimate is recomputed once enough new samples have come", "[noise]") {
+  MeasurementNoiseParameters p;
+  p.min_samples = 4;
+  p.refresh_every = 6;
+  MeasurementNoiseEstimator e(p);
+  const auto triple = [&](double jitter) {
+    return e.add({0.0, Position(0.0, 0.0)}, {0.005, Position(0.005, 0.0)}, {0.01, Position(0.01 + jitter, jitter)});
+  };
+  triple(1e-3);  // 2 samples: below min_samples
+  CHECK_FALSE(e.refresh());
+  triple(1e-3);
+  triple(1e-3);  // 6 samples since the start
+  CHECK(e.refresh());
+  CHECK(e.sigma() == Approx(1e-3 / std::sqrt(6.0) / 0.6744897501960817));
+  triple(2e-3);
+  triple(2e-3);  // 4 new samples: not yet
+  CHECK_FALSE(e.refresh());
+  CHECK(e.sigma() == Approx(1e-3 / std::sqrt(6.0) / 0.6744897501960817));
 }
 
 TEST_CASE("triples the estimate cannot use are skipped; bad parameters refused", "[noise]") {

@@ -41,10 +41,7 @@ bool MeasurementNoiseEstimator::add(const TimedPosition& first, const TimedPosit
   const double scale = std::sqrt(1.0 + (1.0 + r) * (1.0 + r) + r * r);
   push(std::fabs(e.x()) / scale);
   push(std::fabs(e.y()) / scale);
-  if (samples_ < parameters_.min_samples || since_refresh_ < parameters_.refresh_every) return false;
-  const double before = sigma_;
-  recompute();
-  return sigma_ != before;
+  return true;
 }
 
 void MeasurementNoiseEstimator::push(double normalised) {
@@ -55,12 +52,15 @@ void MeasurementNoiseEstimator::push(double normalised) {
   ++since_refresh_;
 }
 
-void MeasurementNoiseEstimator::recompute() {
+bool MeasurementNoiseEstimator::refresh() {
+  if (samples_ < parameters_.min_samples || since_refresh_ < parameters_.refresh_every) return false;
   since_refresh_ = 0;
   scratch_.assign(recent_.begin(), recent_.begin() + static_cast<std::ptrdiff_t>(filled_));
   const auto middle = scratch_.begin() + static_cast<std::ptrdiff_t>(filled_ / 2);
   std::nth_element(scratch_.begin(), middle, scratch_.end());
+  const double before = sigma_;
   sigma_ = std::max(*middle / normal_median_absolute, parameters_.floor_sigma);
+  return sigma_ != before;
 }
 
 }  // namespace sorter::tracking

@@ -55,12 +55,11 @@ Tracker::Tracker(const TrackerParameters& parameters)
 // Confirmed tracks only: a tentative one may hold a wrong association. The filter takes the
 // new estimate from the next frame on.
 void Tracker::update_measurement_noise(long frame) {
-  bool changed = false;
   for (const Track& track : manager_.tracks()) {
     if (!track.confirmed || track.last_frame != frame || track.recent_count < 3) continue;
-    changed = noise_.add(track.recent[0], track.recent[1], track.recent[2]) || changed;
+    noise_.add(track.recent[0], track.recent[1], track.recent[2]);
   }
-  if (changed) filter_->set_measurement_sigma(noise_.sigma());
+  if (noise_.refresh()) filter_->set_measurement_sigma(noise_.sigma());
 }
 
 const FrameResult& Tracker::process(const exchange::Frame& frame) {

@@ -14,7 +14,7 @@ struct MeasurementNoiseParameters {
   double floor_sigma = 1e-6;  ///< the estimate never goes below this [m]
   int window = 4000;          ///< most recent samples the estimate is taken over
   int min_samples = 200;      ///< samples before the estimate replaces the prior
-  int refresh_every = 64;     ///< samples between two recomputations of the estimate
+  int refresh_every = 256;    ///< new samples before refresh() recomputes the estimate
 };
 
 /// One measured centre of a track and its time.
@@ -42,8 +42,12 @@ public:
 
   /// Adds the samples of one triple of measurements (two: x and y). Triples with
   /// non-increasing times, or with a spacing ratio beyond 100 (a gap that makes the
-  /// difference all velocity error), are skipped. Returns true when the estimate changed.
+  /// difference all velocity error), are skipped. Returns whether the triple was used.
   bool add(const TimedPosition& first, const TimedPosition& second, const TimedPosition& third);
+  /// Recomputes the estimate once min_samples have been seen and refresh_every new ones since
+  /// the last time (a median over the window: called once per frame, not per sample).
+  /// Returns true when the estimate changed.
+  bool refresh();
 
   /// The current estimate [m]: the prior until min_samples samples, then the robust scale of
   /// the last `window` samples, never below floor_sigma.
@@ -53,7 +57,6 @@ public:
 
 private:
   void push(double normalised);
-  void recompute();
 
   MeasurementNoiseParameters parameters_;
   std::vector<double> recent_;  ///< |e| / sqrt(c), ring buffer of `window`
