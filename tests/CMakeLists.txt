@@ -19,6 +19,11 @@ function(sorter_add_catch_test name)
 endfunction()
 
 foreach(area exchange tracker plugin openfoam cases scripts docs)
+  # The plugin's tests need the plugin: a tracker-only build (-DSORTER_BUILD_PLUGIN=OFF) skips them.
+  if(area STREQUAL "plugin" AND NOT TARGET sorter-liggghts)
+    message(STATUS "tests/plugin: no sorter-liggghts in this build (SORTER_BUILD_PLUGIN=OFF), skipped")
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

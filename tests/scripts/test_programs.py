@@ -39,13 +39,19 @@ class ProgramRule(unittest.TestCase):
 class BuildTree(unittest.TestCase):
     def test_sourcing_the_environment_finds_the_build_and_the_scripts(self):
         build = os.environ["SORTER_TEST_BUILD_DIR"]
-        found = subprocess.run(["bash", "-c", f". {build}/sorter-env.sh && command -v sorter-tracker sorter-liggghts "
-                                "run-case && sorter-tracker --help >/dev/null"],
+        # A tracker-only build (-DSORTER_BUILD_PLUGIN=OFF) has no launcher.
+        with_launcher = os.environ.get("SORTER_TEST_HAS_LAUNCHER", "1") == "1"
+        programs = "sorter-tracker sorter-liggghts run-case" if with_launcher else "sorter-tracker run-case"
+        found = subprocess.run(["bash", "-c", f". {build}/sorter-env.sh && command -v {programs} "
+                               "&& sorter-tracker --help >/dev/null"],
                                capture_output=True, text=True, env={"PATH": "/usr/bin:/bin"})
         self.assertEqual(found.returncode, 0, found.stderr)
-        tracker, launcher, run_case = found.stdout.split()
+        paths = found.stdout.split()
+        self.assertEqual(len(paths), len(programs.split()), found.stdout)
+        tracker, run_case = paths[0], paths[-1]
         self.assertEqual(tracker, os.path.join(build, "bin", "sorter-tracker"))
-        self.assertEqual(launcher, os.path.join(build, "bin", "sorter-liggghts"))
+        if with_launcher:
+            self.assertEqual(paths[1], os.path.join(build, "bin", "sorter-liggghts"))
         self.assertEqual(os.path.realpath(run_case), os.path.join(TOP, "scripts", "run-case"))
         self.assertTrue(os.path.samefile(tracker, os.path.join(build, "tracker", "tracking", "sorter-tracker")))
 

@@ -2,7 +2,7 @@
 // sorter-bench-tracker: the tracker's benchmarks (docs/benchmarks.md, "Tracker").
 //   assignment [REPEATS]  dense random n x n costs, ours against scipy's linear_sum_assignment
 //                         on the same matrices in the same run; optimal costs compared
-//   frames [SECONDS]      time per frame against the number of particles in the window, 200 Hz
+//   frames [SECONDS [N]]  time per frame against the number of particles in the window (or N), 200 Hz
 //   memory [HOURS]        resident memory over a long replay-like run (parse, track, write)
 //   coincident [N]        N detections at one point against N spread over the window, frame by
 //                         frame side by side in one run (docs/tracker.md, "Numerical stability")
@@ -157,14 +157,14 @@ TrackerParameters bench_scene() {
   return p;
 }
 
-int run_frames(double seconds) {
+int run_frames(double seconds, const std::vector<int>& counts) {
   const double frame_rate = 200.0;
   std::printf("# per-frame time of Tracker::process [ms], 200 Hz, after %.1f s of warm-up; %.1f s timed\n", 0.3, seconds);
   std::printf("%5s %9s | %9s %9s %9s %9s | %9s %9s %9s | %9s %11s %8s\n", "model", "in_window", "wall_med",
               "wall_p90", "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions",
               "cluster");
   // Both motion models on the same stream, one after the other: a side-by-side ratio.
-  for (const int n : {50, 200, 1000, 5000}) for (const MotionModelKind kind : {MotionModelKind::constant_velocity,
+  for (const int n : counts) for (const MotionModelKind kind : {MotionModelKind::constant_velocity,
                                                                               MotionModelKind::interacting_multiple_model}) {
     SteadyStream stream(n, 42);
     TrackerParameters parameters = bench_scene();
@@ -302,7 +302,11 @@ int main(int argc, char** argv) {
   const auto number = [&](double fallback) { return argc > 2 ? std::stod(argv[2]) : fallback; };
   try {
     if (what == "assignment") return run_assignment(static_cast<int>(number(3)));
-    if (what == "frames") return run_frames(number(5.0));
+    if (what == "frames") {
+      // frames [SECONDS [N]]: one stream of N particles in the window, or the four of the table.
+      const std::vector<int> counts = argc > 3 ? std::vector<int>{std::stoi(argv[3])} : std::vector<int>{50, 200, 1000, 5000};
+      return run_frames(number(5.0), counts);
+    }
     if (what == "memory") return run_memory(number(1.0));
     if (what == "coincident") return run_coincident(static_cast<int>(number(1000)));
   } catch (const std::exception& error) {
@@ -311,7 +315,7 @@ int main(int argc, char** argv) {
   }
   const bool asked = what == "--help" || what == "-h";
   (asked ? std::cout : std::cerr)
-      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS] | memory [HOURS] | coincident [N]\n"
+      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS [N]] | memory [HOURS] | coincident [N]\n"
          "(docs/benchmarks.md, \"Tracker\", says what each measures)\n";
   return asked ? 0 : 2;
 }
