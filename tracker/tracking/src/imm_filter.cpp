@@ -100,6 +100,7 @@ Innovation InteractingMultipleModelFilter::innovation(const FilterState& predict
   return steady_.innovation(predicted.estimate);
 }
 
+// The mixture's innovation gated the measurement; each model weighs it by its own.
 FilterState InteractingMultipleModelFilter::update(const FilterState& predicted, const Innovation&,
                                                    const Position& z) const {
   FilterState out;
