@@ -12,6 +12,9 @@ TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))
 STUDY = os.path.join(TOP, "scripts", "run-study")
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_cases.catalogue import table2_factors  # noqa: E402
+from sorter_cases.programs import project_program  # noqa: E402
+
+TRACKER = project_program("sorter-tracker")  # what run-study calls the tracker here
 
 
 def run(*args):
@@ -108,7 +111,9 @@ class RunStudy(unittest.TestCase):
                     text = f.read()
                 self.assertIn("#SBATCH --time=02:00:00", text)
                 self.assertIn("set -euo pipefail", text)  # a chain stops at its first failure
-                commands += [" ".join(shlex.split(line)) for line in text.splitlines() if line.startswith("/")]
+                # Commands start with a path, or with the tracker's name where no build holds one.
+                commands += [" ".join(shlex.split(line)) for line in text.splitlines()
+                             if line.startswith("/") or line.startswith(TRACKER + " ")]
             self.assertEqual(commands, dry.stdout.splitlines())
             # submit.sh with a stand-in for sbatch: the order, the dependencies and the report.
             fake = os.path.join(tmp, "sbatch")
