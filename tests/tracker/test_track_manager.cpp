@@ -30,13 +30,19 @@ void step(TrackManager& manager, long frame, double time, std::vector<Measuremen
 
 Measurement at(double x, double y, int color = 0) { return {Position(x, y), color}; }
 
-}  // namespace
-
-TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its last measurement", "[tracks]") {
+// The tests' window ends at the belt end, x = 0; new tracks start at 1.1 m/s.
+TrackManagementParameters window_at_belt_end(int confirm_hits) {
   TrackManagementParameters p;
   p.window_x_max = 0.0;
   p.belt_speed = 1.1;
-  p.confirm_hits = 3;
+  p.confirm_hits = confirm_hits;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its last measurement", "[tracks]") {
+  TrackManagementParameters p = window_at_belt_end(3);
   TrackManager manager(p, filter());
   std::vector<Track> exited;
   step(manager, 0, 0.000, {at(-0.05, 0.01, 1)}, {-1}, exited);
@@ -62,10 +68,7 @@ TEST_CASE("a track is born tentative, confirmed after the hits, and keeps its la
 }
 
 TEST_CASE("tentative tracks die on the first miss, confirmed ones after max misses", "[tracks]") {
-  TrackManagementParameters p;
-  p.window_x_max = 0.0;
-  p.belt_speed = 1.1;
-  p.confirm_hits = 2;
+  TrackManagementParameters p = window_at_belt_end(2);
   p.max_misses = 2;
   TrackManager manager(p, filter());
   std::vector<Track> exited;
@@ -83,10 +86,7 @@ TEST_CASE("tentative tracks die on the first miss, confirmed ones after max miss
 }
 
 TEST_CASE("a missed track predicted beyond the window edge exits with its last filtered state", "[tracks]") {
-  TrackManagementParameters p;
-  p.window_x_max = 0.0;
-  p.belt_speed = 1.1;
-  p.confirm_hits = 2;
+  TrackManagementParameters p = window_at_belt_end(2);
   p.speed_history = 3;
   TrackManager manager(p, filter());
   std::vector<Track> exited;
@@ -101,6 +101,27 @@ TEST_CASE("a missed track predicted beyond the window edge exits with its last f
   CHECK(exited[0].last_frame == 1);
   // The exit's vx is the new speed guess (median of one).
   CHECK(manager.speed_guess() == Approx(last(1)));
+}
+
+TEST_CASE("a track keeps its last three measurements, oldest first, skipping missed frames", "[tracks]") {
+  TrackManagementParameters p = window_at_belt_end(2);
+  TrackManager manager(p, filter());
+  std::vector<Track> exited;
+  step(manager, 0, 0.000, {at(-0.090, 0.01)}, {-1}, exited);
+  step(manager, 1, 0.005, {at(-0.0845, 0.01)}, {0}, exited);
+  step(manager, 2, 0.010, {}, {}, exited);  // missed: nothing remembered
+  step(manager, 3, 0.015, {at(-0.0735, 0.01)}, {0}, exited);
+  step(manager, 4, 0.020, {at(-0.0680, 0.01)}, {0}, exited);
+  REQUIRE(manager.tracks().size() == 1);
+  const Track& track = manager.tracks()[0];
+  CHECK(track.hits == 4);
+  CHECK(track.recent[0].t == 0.005);
+  CHECK(track.recent[0].z.x() == -0.0845);
+  CHECK(track.recent[1].t == 0.015);
+  CHECK(track.recent[1].z.x() == -0.0735);
+  CHECK(track.recent[2].t == 0.020);
+  CHECK(track.recent[2].z.x() == -0.0680);
+  CHECK(track.recent[2].z.y() == 0.01);
 }
 
 TEST_CASE("the speed guess is the median of recent exits", "[tracks]") {

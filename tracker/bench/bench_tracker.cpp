@@ -164,8 +164,8 @@ int run_frames(double seconds, const std::vector<int>& counts) {
               "wall_p90", "wall_p99", "wall_max", "cpu_med", "cpu_p99", "cpu_max", "parse_med", "predictions",
               "cluster");
   // Both motion models on the same stream, one after the other: a side-by-side ratio.
-  for (const int n : counts) for (const MotionModelKind kind : {MotionModelKind::constant_velocity,
-                                                                              MotionModelKind::interacting_multiple_model}) {
+  const MotionModelKind models[] = {MotionModelKind::constant_velocity, MotionModelKind::interacting_multiple_model};
+  for (const int n : counts) for (const MotionModelKind kind : models) {
     SteadyStream stream(n, 42);
     TrackerParameters parameters = bench_scene();
     parameters.motion.kind = kind;

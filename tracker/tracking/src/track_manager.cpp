@@ -34,11 +34,8 @@ void Track::vote(int color) {
 }
 
 void Track::remember(double t, const Position& z) {
-  if (recent_count == static_cast<int>(recent.size())) {
-    std::rotate(recent.begin(), recent.begin() + 1, recent.end());
-    --recent_count;
-  }
-  recent[static_cast<std::size_t>(recent_count++)] = {t, z};
+  std::rotate(recent.begin(), recent.begin() + 1, recent.end());
+  recent.back() = {t, z};
 }
 
 int Track::majority_color() const {

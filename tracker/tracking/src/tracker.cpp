@@ -56,7 +56,7 @@ Tracker::Tracker(const TrackerParameters& parameters)
 // new estimate from the next frame on.
 void Tracker::update_measurement_noise(long frame) {
   for (const Track& track : manager_.tracks()) {
-    if (!track.confirmed || track.last_frame != frame || track.recent_count < 3) continue;
+    if (!track.confirmed || track.last_frame != frame || track.hits < 3) continue;
     noise_.add(track.recent[0], track.recent[1], track.recent[2]);
   }
   if (noise_.refresh()) filter_->set_measurement_sigma(noise_.sigma());

@@ -49,8 +49,8 @@ struct Track {
   int consecutive_misses = 0;
   bool confirmed = false;
   std::vector<std::pair<int, int>> color_votes;  ///< (colour class, measurements)
-  std::array<TimedPosition, 3> recent;  ///< the last three measurements, oldest first
-  int recent_count = 0;                 ///< how many of `recent` hold one (up to 3)
+  /// The last three measurements, oldest first; the last min(hits, 3) entries hold one.
+  std::array<TimedPosition, 3> recent;
 
   /// Appends a measurement to `recent`, dropping the oldest.
   void remember(double t, const Position& z);
