@@ -13,3 +13,10 @@ def project_program(name):
         return os.environ[VARIABLES[name]]
     built = os.path.join(os.environ.get("SORTER_BUILD_DIR") or os.path.join(TOP, "build"), "bin", name)
     return built if os.access(built, os.X_OK) else name
+
+
+def known_noise_options(camera_noise):
+    """The tracker's arguments for a camera whose centroid error [m] the run knows: it is told
+    the noise when camera_noise > 0; otherwise (the DEM's exact centres, or a real camera) it
+    estimates it (docs/tracker.md, "Measurement noise")."""
+    return ["--measurement-sigma", f"{camera_noise:g}"] if camera_noise > 0 else []

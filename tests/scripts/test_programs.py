@@ -9,7 +9,7 @@ import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
-from sorter_cases.programs import project_program  # noqa: E402
+from sorter_cases.programs import known_noise_options, project_program  # noqa: E402
 
 
 class ProgramRule(unittest.TestCase):
@@ -33,6 +33,28 @@ class ProgramRule(unittest.TestCase):
         self.assertEqual(project_program("sorter-tracker"), built)
         os.environ["SORTER_TRACKER"] = "/opt/tracker"
         self.assertEqual(project_program("sorter-tracker"), "/opt/tracker")
+
+
+class KnownNoise(unittest.TestCase):
+    def test_a_known_camera_error_is_told_exact_centres_are_left_to_the_estimate(self):
+        self.assertEqual(known_noise_options(0.0003), ["--measurement-sigma", "0.0003"])
+        self.assertEqual(known_noise_options(1e-3), ["--measurement-sigma", "0.001"])
+        self.assertEqual(known_noise_options(0.0), [])
+
+    def test_run_case_passes_it_unless_the_user_gave_a_sigma(self):
+        import importlib.machinery
+        import types
+        path = os.path.join(TOP, "scripts", "run-case")
+        loader = importlib.machinery.SourceFileLoader("run_case", path)
+        run_case = types.ModuleType(loader.name)
+        run_case.__file__ = path
+        loader.exec_module(run_case)
+        args = types.SimpleNamespace(tracker_option=[("duration", "0.01")])
+        self.assertEqual(run_case.tracker_options(args, {"camera_noise": "0.0003"}),
+                         ["--duration", "0.01", "--measurement-sigma", "0.0003"])
+        self.assertEqual(run_case.tracker_options(args, {"camera_noise": "0"}), ["--duration", "0.01"])
+        told = types.SimpleNamespace(tracker_option=[("measurement-sigma", "1e-5")])
+        self.assertEqual(run_case.tracker_options(told, {"camera_noise": "0.0003"}), ["--measurement-sigma", "1e-5"])
 
 
 @unittest.skipUnless(os.environ.get("SORTER_TEST_BUILD_DIR"), "the build tree is named by CTest")
