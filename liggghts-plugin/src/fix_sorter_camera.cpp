@@ -14,6 +14,7 @@
 #include "fix_args.h"
 #include "gather_rows.h"
 #include "modify.h"
+#include "restart_state.h"
 #include "update.h"
 
 #include "sorter/exchange/exchange_directory.h"
@@ -28,6 +29,7 @@ namespace exchange = sorter::exchange;
 namespace {
 
 const char *const style_name = "sorter/camera";
+constexpr std::int64_t kStateVersion = 1;
 
 // A frame is due in the current step when its time lies in [t_now, t_now + dt). Times that
 // fall on a step boundary up to this fraction of dt belong to the later step, so that rounding
@@ -65,16 +67,8 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
 
   if (!start_given_) start_time_ = update->get_cur_time();
 
-  std::string root_error;
-  if (comm->me == 0) {
-    try {
-      exchange::ExchangeDirectory(directory_).prepare_for_new_run();
-    } catch (const std::exception &e) {
-      root_error = e.what();
-    }
-  }
-  fail_all_if_root_failed(root_error);
   if (!truth_path_.empty()) truth_ = std::make_unique<RootCsvFile>(lmp, style_name, truth_path_, "frame,row,id,x,y,vx,vy");
+  restart_global = 1;
   keep_records(this);
 }
 
@@ -86,7 +80,7 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
 
 FixSorterCamera::~FixSorterCamera() {
   forget_records(this);
-  if (comm->me != 0) return;
+  if (comm->me != 0 || !prepared_) return;  // no run, no exchange to end
   try {
     exchange::ExchangeDirectory(directory_).write_end();
   } catch (const std::exception &e) {
@@ -186,6 +180,21 @@ void FixSorterCamera::init() {
     }
   }
   bodies_.init();
+  if (truth_) truth_->begin();
+
+  // At the first init, after restart() if the run continues a checkpoint: the directory must be
+  // fresh, or be the recording that the checkpoint continues.
+  std::string root_error;
+  if (comm->me == 0 && !prepared_) {
+    try {
+      if (continued_) exchange::ExchangeDirectory(directory_).prepare_to_continue_recording(next_frame_);
+      else exchange::ExchangeDirectory(directory_).prepare_for_new_run();
+    } catch (const std::exception &e) {
+      root_error = e.what();
+    }
+  }
+  prepared_ = true;
+  fail_all_if_root_failed(root_error);
 
   if (comm->me == 0) {
     exchange::ExchangeOptions options;
@@ -212,6 +221,70 @@ void FixSorterCamera::post_run() {
                               std::to_string(commands_received_) + " valve commands received" + unapplied + "\n";
   if (screen) std::fputs(summary.c_str(), screen);
   if (logfile) std::fputs(summary.c_str(), logfile);
+}
+
+/* ----------------------------------------------------------------------
+   A checkpoint: the frames so far are in the directory and the truth file (flushed every
+   frame); the state keeps where the frames go on. A lock-step exchange is written too (a fork
+   may be taken with the camera on) but cannot be continued: the tracker's state is in no
+   checkpoint.
+------------------------------------------------------------------------- */
+
+void FixSorterCamera::write_restart(FILE *fp) {
+  const std::int64_t truth_length = truth_ ? truth_->length_on_root() : -1;
+  if (truth_) truth_->flush();
+  if (comm->me != 0) return;
+  StateWriter state(style_name, kStateVersion);
+  state.put(directory_);
+  state.put(static_cast<std::int64_t>(mode_ == Mode::record ? 1 : 0));
+  state.put(rate_);
+  state.put(start_time_);
+  state.put(static_cast<std::int64_t>(next_frame_));
+  state.put(last_frame_time_);
+  state.put(static_cast<std::int64_t>(last_count_));
+  state.put(static_cast<std::int64_t>(commands_received_));
+  state.put(static_cast<std::int64_t>(commands_unapplied_));
+  state.put(truth_ ? truth_->path() : std::string());
+  state.put(truth_length);
+  state.write(fp);
+}
+
+void FixSorterCamera::restart(char *buffer) {
+  std::string directory, truth_path;
+  std::int64_t recording = 0, next_frame = 0, last_count = 0, received = 0, unapplied = 0, truth_length = 0;
+  double rate = 0.0, start_time = 0.0, last_frame_time = 0.0;
+  read_state(lmp, buffer, style_name, kStateVersion, [&](StateReader &state) {
+    directory = state.text();
+    recording = state.integer();
+    rate = state.real();
+    start_time = state.real();
+    next_frame = state.integer();
+    last_frame_time = state.real();
+    last_count = state.integer();
+    received = state.integer();
+    unapplied = state.integer();
+    truth_path = state.text();
+    truth_length = state.integer();
+    if (next_frame < 0) throw DamagedState{"its frame count is negative"};
+  });
+  if (!continues_record(lmp, style_name, id, directory, directory_)) return;
+  if (!recording || mode_ != Mode::record)
+    fail("the checkpoint continues the lock-step exchange in " + directory_ +
+         ": a run with a tracker cannot be continued (its state is in no checkpoint); start it again, or record frames "
+         "(mode record) and replay them");
+  if (rate != rate_)
+    fail("the checkpoint's recording runs at " + std::to_string(rate) + " Hz, this fix at " + std::to_string(rate_) +
+         " Hz: a recording keeps its frame rate");
+  if (truth_path != (truth_ ? truth_->path() : std::string()))
+    fail("the checkpoint's recording has the truth file '" + truth_path + "'; give this fix the same keyword truth");
+  if (truth_) truth_->continue_at(truth_length);
+  continued_ = true;
+  start_time_ = start_time;  // the frame times go on; the keyword start is the fresh run's
+  next_frame_ = next_frame;
+  last_frame_time_ = last_frame_time;
+  last_count_ = last_count;
+  commands_received_ = received;
+  commands_unapplied_ = unapplied;
 }
 
 /* ---------------------------------------------------------------------- */

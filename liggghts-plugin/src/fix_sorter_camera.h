@@ -39,6 +39,8 @@ class FixSorterCamera : public Fix, private RecordKeeper {
   void setup(int) override;
   void end_of_step() override;
   void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   double compute_vector(int) override;
 
  private:
@@ -80,6 +82,8 @@ class FixSorterCamera : public Fix, private RecordKeeper {
   ValveActuator *actuator_ = nullptr;
   std::unique_ptr<sorter::exchange::ExchangeDirectory> exchange_;  // rank 0 only
   std::unique_ptr<RootCsvFile> truth_;                              // keyword truth
+  bool prepared_ = false;     // the exchange directory checked (or, continued, cut back) at the first init
+  bool continued_ = false;    // the fix continues a recording from a checkpoint
   long next_frame_ = 0;
   double last_frame_time_ = 0.0;
   long last_count_ = 0;

@@ -3,8 +3,10 @@
 
 #include "fix_args.h"
 #include "gather_rows.h"
+#include "restart_state.h"
 #include "root_csv_file.h"
 
+#include "comm.h"
 #include "update.h"
 
 #include <memory>
@@ -17,6 +19,7 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/crossings";
+constexpr std::int64_t kStateVersion = 1;
 
 // Columns of a buffered row (and the CSV, where plane becomes the coordinate).
 enum Column { kId, kClump, kType, kColour, kPlane, kDirection, kT, kX, kY, kZ, kVx, kVy, kVz, kRowWidth };
@@ -63,6 +66,7 @@ FixSorterCrossings::FixSorterCrossings(LAMMPS *lammps, int narg, char **arg)
 
   step_ = std::make_unique<StepCrossings>(dim_, planes_, jets_);
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz");
+  restart_global = 1;
   keep_records(this);
 }
 
@@ -76,6 +80,7 @@ int FixSorterCrossings::setmask() { return POST_FORCE | END_OF_STEP; }
 void FixSorterCrossings::init() {
   StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
+  file_->begin();
 }
 
 void FixSorterCrossings::post_force(int) {
@@ -104,6 +109,29 @@ void FixSorterCrossings::end_of_step() {
 }
 
 void FixSorterCrossings::post_run() { flush(); }
+
+// A checkpoint: every crossing so far is in the file, whose length the state keeps (a crossing's
+// position and velocity need nothing of earlier steps, see step_crossings.h).
+void FixSorterCrossings::write_restart(FILE *fp) {
+  flush();
+  const std::int64_t length = file_->length_on_root();
+  file_->flush();
+  if (comm->me != 0) return;
+  StateWriter state(kStyle, kStateVersion);
+  state.put(file_->path());
+  state.put(length);
+  state.write(fp);
+}
+
+void FixSorterCrossings::restart(char *buffer) {
+  std::string path;
+  std::int64_t length = 0;
+  read_state(lmp, buffer, kStyle, kStateVersion, [&](StateReader &state) {
+    path = state.text();
+    length = state.integer();
+  });
+  if (continues_record(lmp, kStyle, id, path, file_->path())) file_->continue_at(length);
+}
 
 void FixSorterCrossings::write_held_records(bool all_ranks) {
   if (all_ranks) flush();

@@ -32,6 +32,8 @@ class FixSorterCrossings : public Fix, private RecordKeeper {
   void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
  private:
   void flush();

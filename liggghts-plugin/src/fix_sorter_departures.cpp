@@ -5,6 +5,7 @@
 #include "fix_args.h"
 #include "gather_rows.h"
 #include "hand_over.h"
+#include "restart_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -30,6 +31,7 @@ namespace {
 constexpr const char *kStyle = "sorter/departures";
 constexpr const char *kContactsHeader = "id,other_id,step,t";
 constexpr int kContactRowWidth = 4;
+constexpr std::int64_t kStateVersion = 1;
 }  // namespace
 
 FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
@@ -72,6 +74,7 @@ FixSorterDepartures::FixSorterDepartures(LAMMPS *lammps, int narg, char **arg)
   extvector = 1;
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kDepartureHeader);
   if (!contacts_name.empty()) contacts_file_ = std::make_unique<RootCsvFile>(lmp, kStyle, contacts_name, kContactsHeader);
+  restart_global = 1;
   keep_records(this);
 }
 
@@ -98,6 +101,8 @@ void FixSorterDepartures::init() {
   if (!multisphere_)
     error->all(FLERR, "Fix sorter/departures: records multi-sphere bodies; this scene has no fix multisphere");
   bodies_.init();
+  file_->begin();
+  if (contacts_file_) contacts_file_->begin();
   hold_max_steps_ = static_cast<long>(std::ceil(hold_max_ / update->dt - 1e-9));
   settle_steps_ = static_cast<long>(std::ceil(settle_ / update->dt - 1e-9));
 }
@@ -245,6 +250,97 @@ void FixSorterDepartures::settle_all() {
 }
 
 void FixSorterDepartures::post_run() { flush(); }
+
+// A checkpoint: the settled departures are in the files, whose lengths the state keeps, with what
+// the hand-over decides from (the same on every rank) and rank 0's provisional departures, which
+// may still be retracted after the checkpoint.
+void FixSorterDepartures::write_restart(FILE *fp) {
+  flush();
+  const std::int64_t length = file_->length_on_root();
+  const std::int64_t contacts_length = contacts_file_ ? contacts_file_->length_on_root() : -1;
+  file_->flush();
+  if (contacts_file_) contacts_file_->flush();
+  if (comm->me != 0) return;
+  StateWriter state(kStyle, kStateVersion);
+  state.put(file_->path());
+  state.put(length);
+  state.put(contacts_file_ ? contacts_file_->path() : std::string());
+  state.put(contacts_length);
+  state.put(departed_);
+  state.put(static_cast<std::int64_t>(held_bodies_));
+  state.put(static_cast<std::int64_t>(longest_hold_));
+  state.put(static_cast<std::int64_t>(retracted_));
+  state.put_integers(written_);
+  state.put_integers(departed_tags_);
+  state.put_pairs(held_since_);
+  state.put_pairs(provisional_);
+  state.put_integers(forced_);
+  state.put_integers(touched_in_flight_);
+  state.put_pairs(late_pairs_);
+  state.put_integers(late_bodies_);
+  std::vector<double> provisional_rows;
+  for (const auto &entry : provisional_rows_)
+    provisional_rows.insert(provisional_rows.end(), entry.second.begin(), entry.second.end());
+  state.put(provisional_rows);
+  state.write(fp);
+}
+
+void FixSorterDepartures::restart(char *buffer) {
+  std::string path, contacts_path;
+  std::int64_t length = 0, contacts_length = 0, held = 0, longest = 0, retracted = 0;
+  double departed = 0.0;
+  std::set<long> written, forced, touched, late_bodies;
+  std::unordered_set<long> departed_tags;
+  std::map<long, long> held_since, provisional;
+  std::set<std::pair<long, long>> late_pairs;
+  std::vector<double> provisional_rows;
+  read_state(lmp, buffer, kStyle, kStateVersion, [&](StateReader &state) {
+    path = state.text();
+    length = state.integer();
+    contacts_path = state.text();
+    contacts_length = state.integer();
+    departed = state.real();
+    held = state.integer();
+    longest = state.integer();
+    retracted = state.integer();
+    written = state.integers<std::set<long>>();
+    departed_tags = state.integers<std::unordered_set<long>>();
+    held_since = state.pairs<std::map<long, long>>();
+    provisional = state.pairs<std::map<long, long>>();
+    forced = state.integers<std::set<long>>();
+    touched = state.integers<std::set<long>>();
+    late_pairs = state.pairs<std::set<std::pair<long, long>>>();
+    late_bodies = state.integers<std::set<long>>();
+    provisional_rows = state.reals();
+    if (provisional_rows.size() % kDepartureRowWidth != 0)
+      throw DamagedState{"its provisional departures are not rows of " + std::to_string(kDepartureRowWidth)};
+  });
+  if (!continues_record(lmp, kStyle, id, path, file_->path())) return;
+  if (contacts_path != (contacts_file_ ? contacts_file_->path() : std::string()))
+    error->all(FLERR, ("Fix sorter/departures: the checkpoint continues " + path + " with the contacts file '" +
+                       contacts_path + "'; give this fix the same keyword contacts")
+                          .c_str());
+  file_->continue_at(length);
+  if (contacts_file_) contacts_file_->continue_at(contacts_length);
+  held_bodies_ = held;
+  longest_hold_ = longest;
+  retracted_ = retracted;
+  departed_tags_ = std::move(departed_tags);
+  held_since_ = std::move(held_since);
+  provisional_ = std::move(provisional);
+  forced_ = std::move(forced);
+  touched_in_flight_ = std::move(touched);
+  late_pairs_ = std::move(late_pairs);
+  late_bodies_ = std::move(late_bodies);
+  if (comm->me != 0) return;
+  departed_ = departed;
+  written_ = std::move(written);
+  for (std::size_t r = 0; r < provisional_rows.size(); r += kDepartureRowWidth) {
+    const long tag = static_cast<long>(provisional_rows[r]);
+    provisional_rows_[tag].assign(provisional_rows.begin() + static_cast<long>(r),
+                                  provisional_rows.begin() + static_cast<long>(r + kDepartureRowWidth));
+  }
+}
 
 // Provisional departures are settled as they stand: the run ends before anything could undo them.
 void FixSorterDepartures::write_held_records(bool all_ranks) {

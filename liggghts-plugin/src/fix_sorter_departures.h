@@ -36,6 +36,8 @@ class FixSorterDepartures : public Fix, private RecordKeeper {
   void post_integrate() override;
   void end_of_step() override;
   void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   double compute_scalar() override;
   double compute_vector(int n) override;
 

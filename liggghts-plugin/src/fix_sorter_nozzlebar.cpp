@@ -10,6 +10,7 @@
 #include "modify.h"
 #include "multisphere.h"
 #include "neighbor.h"
+#include "restart_state.h"
 #include "update.h"
 
 #include <mpi.h>
@@ -29,6 +30,8 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 constexpr const char *kStyle = "Fix sorter/nozzlebar";
+constexpr const char *kStateName = "sorter/nozzlebar";
+constexpr std::int64_t kStateVersion = 1;
 constexpr int kVectorSize = 10;
 
 // Splits a body force F over its spheres (offsets r_i from the centre of mass) so that the shares
@@ -209,9 +212,48 @@ FixSorterNozzlebar::FixSorterNozzlebar(LAMMPS *instance, int narg, char **arg)
   global_freq = 1;
   extvector = 0;
   comm_reverse = 3;
+  restart_global = 1;
 }
 
 FixSorterNozzlebar::~FixSorterNozzlebar() = default;
+
+// A checkpoint: the valves' schedule (every opening still to come or under way, those decided in
+// the last step included). The jet field is read again when a valve next opens.
+void FixSorterNozzlebar::write_restart(FILE *fp) {
+  synchronise_openings();
+  if (comm->me != 0) return;
+  StateWriter state(kStateName, kStateVersion);
+  state.put(static_cast<std::int64_t>(schedule_.valves()));
+  state.put(static_cast<std::int64_t>(schedule_.scheduled()));
+  state.put(static_cast<std::int64_t>(schedule_.late()));
+  std::vector<double> openings;
+  for (const auto &o : schedule_.openings()) openings.insert(openings.end(), {static_cast<double>(o.valve), o.open, o.close});
+  state.put(openings);
+  state.write(fp);
+}
+
+// The restart file's schedule replaces the one of the keywords: a checkpoint's includes them.
+void FixSorterNozzlebar::restart(char *buffer) {
+  std::int64_t valves = 0, scheduled = 0, late = 0;
+  std::vector<double> flat;
+  read_state(lmp, buffer, kStateName, kStateVersion, [&](StateReader &state) {
+    valves = state.integer();
+    scheduled = state.integer();
+    late = state.integer();
+    flat = state.reals();
+    if (flat.size() % 3 != 0) throw DamagedState{"its openings are not triples (valve, open, close)"};
+  });
+  if (valves != schedule_.valves())
+    fail("the restart file's schedule is for " + std::to_string(valves) + " valves, this bar has " +
+         std::to_string(schedule_.valves()));
+  std::vector<sorter::jet::Opening> openings;
+  for (std::size_t k = 0; k < flat.size(); k += 3) openings.push_back({static_cast<int>(flat[k]), flat[k + 1], flat[k + 2]});
+  try {
+    schedule_ = sorter::jet::ValveSchedule::restored(schedule_.valves(), openings, scheduled, late);
+  } catch (const std::exception &e) {
+    fail(std::string("the restart file's schedule is damaged: ") + e.what());
+  }
+}
 
 void FixSorterNozzlebar::fail(const std::string &message) const {
   error->all(FLERR, (std::string(kStyle) + ": " + message).c_str());

@@ -40,6 +40,8 @@ class FixSorterNozzlebar : public Fix, public ValveActuator {
   void setup(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 

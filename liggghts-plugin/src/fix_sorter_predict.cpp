@@ -4,6 +4,7 @@
 #include "crossings_file.h"
 #include "fix_args.h"
 #include "gather_rows.h"
+#include "restart_state.h"
 #include "valve_actuator.h"
 
 #include "comm.h"
@@ -28,6 +29,7 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/predict";
+constexpr std::int64_t kStateVersion = 1;
 constexpr const char *kHeader =
     "model,id,clump,color,t_exit,x_exit,y_exit,vx,vy,t_bar,y_bar,nozzle,t_open,t_close,scheduled,neighbor";
 
@@ -154,6 +156,7 @@ FixSorterPredict::FixSorterPredict(LAMMPS *lammps, int narg, char **arg) : Fix(l
 
   step_ = std::make_unique<StepCrossings>(0, std::vector<double>{flight_.belt_end_x});
   file_ = std::make_unique<RootCsvFile>(lmp, kStyle, filename, kHeader);
+  restart_global = 1;
   keep_records(this);
 }
 
@@ -190,6 +193,7 @@ int FixSorterPredict::setmask() { return POST_FORCE | END_OF_STEP; }
 void FixSorterPredict::init() {
   StepCrossings::check_scene(lmp, kStyle);
   bodies_.init();
+  file_->begin();
   actuator_ = nullptr;
   if (actuator_id_.empty()) return;
   const int index = modify->find_fix(actuator_id_.c_str());
@@ -306,6 +310,51 @@ void FixSorterPredict::predict(const BodyState &body, double t0, const double *x
 }
 
 void FixSorterPredict::post_run() { flush(); }
+
+// A checkpoint: the predictions so far are in the file; the state keeps its length, the counts
+// and the bodies whose openings were scheduled (for sorter/separation's "ejected"), gathered from
+// every rank. The openings themselves are the actuator's state.
+void FixSorterPredict::write_restart(FILE *fp) {
+  flush();
+  const std::int64_t length = file_->length_on_root();
+  file_->flush();
+  double counts[2];
+  MPI_Reduce(counts_, counts, 2, MPI_DOUBLE, MPI_SUM, 0, world);
+  std::vector<double> mine;
+  for (const auto &body : targeted_) mine.insert(mine.end(), {body.first ? 1.0 : 0.0, static_cast<double>(body.second)});
+  const std::vector<double> targeted = gather_rows(world, mine);
+  if (comm->me != 0) return;
+  StateWriter state(kStyle, kStateVersion);
+  state.put(file_->path());
+  state.put(length);
+  state.put(counts[0]);
+  state.put(counts[1]);
+  state.put(targeted);
+  state.write(fp);
+}
+
+// Rank 0 takes the counts and the targeted bodies (sums and unions over the ranks stay right).
+void FixSorterPredict::restart(char *buffer) {
+  std::string path;
+  std::int64_t length = 0;
+  double counts[2] = {0.0, 0.0};
+  std::vector<double> targeted;
+  read_state(lmp, buffer, kStyle, kStateVersion, [&](StateReader &state) {
+    path = state.text();
+    length = state.integer();
+    counts[0] = state.real();
+    counts[1] = state.real();
+    targeted = state.reals();
+    if (targeted.size() % 2 != 0) throw DamagedState{"its list of targeted bodies has an odd length"};
+  });
+  if (!continues_record(lmp, kStyle, id, path, file_->path())) return;
+  file_->continue_at(length);
+  if (comm->me != 0) return;
+  counts_[0] = counts[0];
+  counts_[1] = counts[1];
+  for (std::size_t k = 0; k < targeted.size(); k += 2)
+    targeted_.insert({targeted[k] != 0.0, static_cast<int>(targeted[k + 1])});
+}
 
 void FixSorterPredict::write_held_records(bool all_ranks) {
   if (all_ranks) flush();

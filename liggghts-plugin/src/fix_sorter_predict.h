@@ -40,6 +40,8 @@ class FixSorterPredict : public Fix, private RecordKeeper {
   void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   double compute_vector(int) override;
 
   // Bodies (clump?, tag) whose valve this rank opened; sorter/separation gathers them.

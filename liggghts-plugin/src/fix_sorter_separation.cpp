@@ -4,6 +4,7 @@
 #include "fix_args.h"
 #include "fix_sorter_predict.h"
 #include "gather_rows.h"
+#include "restart_state.h"
 #include "root_csv_file.h"
 
 #include "comm.h"
@@ -27,6 +28,7 @@ using namespace FixConst;
 namespace {
 
 constexpr const char *kStyle = "sorter/separation";
+constexpr std::int64_t kStateVersion = 1;
 constexpr const char *kHeader =
     "id,clump,type,color,mass,compartment,ejected,t_catch,x_catch,y_catch,"
     "t_belt_end,y_belt_end,vx_belt_end,vy_belt_end,t_bar,y_bar";
@@ -95,7 +97,10 @@ FixSorterSeparation::FixSorterSeparation(LAMMPS *lammps, int narg, char **arg) :
 
   planes_x_ = std::make_unique<StepCrossings>(0, std::vector<double>{belt_end_x_, bar_x_});
   catch_ = std::make_unique<StepCrossings>(2, std::vector<double>{catch_z_});
-  RootCsvFile(lmp, kStyle, filename_, kHeader);  // fails now, not at the end of the run, if not writable
+  // Fails now, not at the end of the run, if not writable. The table is rewritten as a whole (from
+  // the restart file's state too, when the run continues a checkpoint), so it may be emptied now.
+  RootCsvFile(lmp, kStyle, filename_, kHeader).flush();
+  restart_global = 1;
   keep_records(this);
 }
 
@@ -180,6 +185,54 @@ void FixSorterSeparation::end_of_step() {
 
 void FixSorterSeparation::post_run() { write(false); }
 
+// A checkpoint: every body's record so far, merged on rank 0. The table itself is rewritten as a
+// whole at the end of every run command, so it needs no length.
+void FixSorterSeparation::write_restart(FILE *fp) {
+  const MergedRecords merged = merged_records();
+  int max_tag[2];
+  MPI_Reduce(max_tag_seen_, max_tag, 2, MPI_INT, MPI_MAX, 0, world);
+  if (comm->me != 0) return;
+  std::vector<double> rows;
+  rows.reserve(merged.size() * kRowWidth);
+  for (const auto &entry : merged) rows.insert(rows.end(), entry.second.begin(), entry.second.end());
+  StateWriter state(kStyle, kStateVersion);
+  state.put(filename_);
+  state.put(static_cast<std::int64_t>(max_tag[0]));
+  state.put(static_cast<std::int64_t>(max_tag[1]));
+  state.put(rows);
+  state.write(fp);
+}
+
+// Rank 0 takes the records (the merge at the end joins them with what the other ranks see next).
+// A body known only as targeted gets its flag from the predictor's own state.
+void FixSorterSeparation::restart(char *buffer) {
+  std::string path;
+  std::int64_t max_tag[2] = {0, 0};
+  std::vector<double> rows;
+  read_state(lmp, buffer, kStyle, kStateVersion, [&](StateReader &state) {
+    path = state.text();
+    max_tag[0] = state.integer();
+    max_tag[1] = state.integer();
+    rows = state.sparse_reals();
+    if (rows.size() % kRowWidth != 0) throw DamagedState{"its records are not rows of " + std::to_string(kRowWidth)};
+  });
+  if (!continues_record(lmp, kStyle, id, path, filename_)) return;
+  max_tag_seen_[0] = static_cast<int>(max_tag[0]);
+  max_tag_seen_[1] = static_cast<int>(max_tag[1]);
+  if (comm->me != 0) return;
+  for (std::size_t k = 0; k < rows.size(); k += kRowWidth) {
+    const double *row = &rows[k];
+    if (row[kType] < 0) continue;
+    Record &r = records_[key_of(row[kClump] != 0.0, static_cast<int>(row[kTag]))];
+    r.type = static_cast<int>(row[kType]);
+    r.mass = row[kMass];
+    std::copy(row + kBeltEnd, row + kBeltEnd + 4, r.belt_end);
+    std::copy(row + kBar, row + kBar + 2, r.bar);
+    r.compartment = static_cast<int>(row[kCompartment]);
+    std::copy(row + kCaught, row + kCaught + 3, r.caught);
+  }
+}
+
 // The table of a run that stops on an error: as far as the run got, marked. A rank alone cannot
 // merge the records of all ranks, and a table whose writing failed is not tried again: either
 // leaves the table of the last run as it is.
@@ -187,10 +240,9 @@ void FixSorterSeparation::write_held_records(bool all_ranks) {
   if (all_ranks && !writing_) write(true);
 }
 
-// Collective: gathers every rank's records to rank 0, merges them per body (a body that moved
-// between ranks has a record on each) and rewrites the file.
-void FixSorterSeparation::write(bool ended_early) {
-  writing_ = true;
+// Collective: gathers every rank's records to rank 0 and merges them per body (a body that moved
+// between ranks has a record on each); empty on the other ranks.
+FixSorterSeparation::MergedRecords FixSorterSeparation::merged_records() {
   bodies_.update();
   std::set<std::int64_t> present;
   for (const BodyState &b : bodies_.bodies()) present.insert(key_of(b.clump, b.tag));
@@ -233,29 +285,35 @@ void FixSorterSeparation::write(bool ended_early) {
     }
   const std::vector<double> all = gather_rows(world, rows);
 
+  MergedRecords merged;
+  for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
+    const double *row = &all[r];
+    auto inserted = merged.try_emplace({static_cast<int>(row[kClump]), static_cast<int>(row[kTag])},
+                                       row, row + kRowWidth);
+    if (inserted.second) continue;
+    double *m = inserted.first->second.data();
+    if (m[kType] < 0) {
+      m[kType] = row[kType];
+      m[kMass] = row[kMass];
+    }
+    keep_earlier(m + kBeltEnd, row + kBeltEnd, 4);
+    keep_earlier(m + kBar, row + kBar, 2);
+    if (!std::isnan(row[kCaught]) && (std::isnan(m[kCaught]) || row[kCaught] < m[kCaught])) {
+      m[kCompartment] = row[kCompartment];
+      std::copy(row + kCaught, row + kCaught + 3, m + kCaught);
+    }
+    m[kPresent] = std::max(m[kPresent], row[kPresent]);
+    m[kTargeted] = std::max(m[kTargeted], row[kTargeted]);
+  }
+  return merged;
+}
+
+// Collective: rewrites the file from the merged records.
+void FixSorterSeparation::write(bool ended_early) {
+  writing_ = true;
+  const MergedRecords merged = merged_records();
   RootCsvFile table(lmp, kStyle, filename_ + ".part", kHeader);
   if (comm->me == 0) {
-    std::map<std::pair<int, int>, std::vector<double>> merged;  // (clump, tag), sorted
-    for (std::size_t r = 0; r < all.size(); r += kRowWidth) {
-      const double *row = &all[r];
-      auto inserted = merged.try_emplace({static_cast<int>(row[kClump]), static_cast<int>(row[kTag])},
-                                         row, row + kRowWidth);
-      if (inserted.second) continue;
-      double *m = inserted.first->second.data();
-      if (m[kType] < 0) {
-        m[kType] = row[kType];
-        m[kMass] = row[kMass];
-      }
-      keep_earlier(m + kBeltEnd, row + kBeltEnd, 4);
-      keep_earlier(m + kBar, row + kBar, 2);
-      if (!std::isnan(row[kCaught]) && (std::isnan(m[kCaught]) || row[kCaught] < m[kCaught])) {
-        m[kCompartment] = row[kCompartment];
-        std::copy(row + kCaught, row + kCaught + 3, m + kCaught);
-      }
-      m[kPresent] = std::max(m[kPresent], row[kPresent]);
-      m[kTargeted] = std::max(m[kTargeted], row[kTargeted]);
-    }
-
     for (const auto &entry : merged) {
       const double *m = entry.second.data();
       const int compartment = static_cast<int>(m[kCompartment]);

@@ -18,6 +18,7 @@ FixStyle(sorter/separation,FixSorterSeparation)
 #include "step_crossings.h"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -37,6 +38,8 @@ class FixSorterSeparation : public Fix, private RecordKeeper {
   void post_force(int) override;
   void end_of_step() override;
   void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
  private:
   enum Compartment { kNone = 0, kAccept = 1, kReject = 2 };
@@ -51,6 +54,8 @@ class FixSorterSeparation : public Fix, private RecordKeeper {
 
   Record &record_of(const BodyState &b);
   void register_bodies(bool all);
+  using MergedRecords = std::map<std::pair<int, int>, std::vector<double>>;  // (clump, tag) -> row
+  MergedRecords merged_records();
   void write(bool ended_early);
   void write_held_records(bool all_ranks) override;
 

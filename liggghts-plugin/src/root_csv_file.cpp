@@ -9,6 +9,8 @@
 #include "update.h"
 
 #include <mpi.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdarg>
@@ -17,22 +19,58 @@
 namespace LAMMPS_NS {
 
 RootCsvFile::RootCsvFile(LAMMPS *lmp, const char *style, const std::string &path, const char *header)
-    : lmp_(lmp), style_(style), path_(path) {
+    : lmp_(lmp), style_(style), path_(path), header_(header) {
   int rank = 0;
   MPI_Comm_rank(lmp->world, &rank);
   if (rank == 0) {
-    file_ = std::fopen(path.c_str(), "w");
+    file_ = std::fopen(path.c_str(), "a");
     if (!file_) error_number_ = errno;
-    else print("%s\n", header);
   }
-  flush();
+  report(broadcast_text(lmp_->world, error_number_ ? "cannot write " + path_ + ": " + std::strerror(error_number_) : ""));
 }
 
 RootCsvFile::~RootCsvFile() {
   if (file_) std::fclose(file_);  // the owning fix flushed it: nothing is left to fail
 }
 
+void RootCsvFile::begin() {
+  if (begun_ || !file_) return;
+  begun_ = true;
+  // Only a regular file has rows of an earlier run to drop (not a pipe or a device such as /dev/full).
+  struct stat status {};
+  if (::fstat(::fileno(file_), &status) == 0 && S_ISREG(status.st_mode) && ::ftruncate(::fileno(file_), 0) != 0)
+    error_number_ = errno;
+  print("%s\n", header_.c_str());
+}
+
+void RootCsvFile::continue_at(std::int64_t length) {
+  std::string problem;
+  if (file_) {
+    struct stat status {};
+    if (std::fflush(file_) != 0 || ::fstat(::fileno(file_), &status) != 0) {
+      problem = "cannot read the length of " + path_ + ": " + std::strerror(errno);
+    } else if (status.st_size < length) {
+      problem = path_ + " holds " + std::to_string(status.st_size) + " bytes, fewer than the " + std::to_string(length) +
+                " it held at the checkpoint: it is not the record that the checkpoint continues";
+    } else if (::ftruncate(::fileno(file_), static_cast<off_t>(length)) != 0) {
+      problem = "cannot cut " + path_ + " back to the checkpoint: " + std::strerror(errno);
+    }
+    begun_ = true;
+  }
+  report(broadcast_text(lmp_->world, problem));
+}
+
+std::int64_t RootCsvFile::length_on_root() {
+  if (!file_) return 0;
+  begin();
+  struct stat status {};
+  if (error_number_ == 0 && std::fflush(file_) != 0) error_number_ = errno ? errno : EIO;
+  if (error_number_ == 0 && ::fstat(::fileno(file_), &status) != 0) error_number_ = errno;
+  return error_number_ == 0 ? static_cast<std::int64_t>(status.st_size) : 0;
+}
+
 void RootCsvFile::print(const char *format, ...) {
+  begin();
   if (!file_ || error_number_ != 0) return;
   va_list values;
   va_start(values, format);
@@ -41,6 +79,7 @@ void RootCsvFile::print(const char *format, ...) {
 }
 
 std::string RootCsvFile::flush_on_root() {
+  begin();
   if (file_ && error_number_ == 0 && std::fflush(file_) != 0) error_number_ = errno ? errno : EIO;
   if (error_number_ == 0 || reported_) return "";
   reported_ = true;

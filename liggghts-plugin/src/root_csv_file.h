@@ -5,6 +5,7 @@
 #ifndef LMP_SORTER_ROOT_CSV_FILE_H
 #define LMP_SORTER_ROOT_CSV_FILE_H
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -14,12 +15,28 @@ class LAMMPS;
 
 class RootCsvFile {
  public:
-  // Collective: rank 0 creates `path` and writes the header line; if it cannot, every rank stops
-  // with an error that names the fix style, the file and the reason.
+  // Collective: rank 0 opens `path` for appending (creating it); if it cannot, every rank stops
+  // with an error that names the fix style, the file and the reason. Nothing in the file changes
+  // yet: the first write empties it and writes the header, unless continue_at() came first.
   RootCsvFile(LAMMPS *lmp, const char *style, const std::string &path, const char *header);
   ~RootCsvFile();
   RootCsvFile(const RootCsvFile &) = delete;
   RootCsvFile &operator=(const RootCsvFile &) = delete;
+
+  // Rank 0: unless begun, empties the file and writes the header. The record fixes call it in
+  // init(), so that a file never shows an earlier run's rows once a run has started.
+  void begin();
+
+  // Collective, before anything is written: the record continues a checkpoint at which the file
+  // held `length` bytes; later rows (a killed run's, past the checkpoint) are cut off. A file
+  // shorter than that is not the record the checkpoint continues: every rank stops, naming it.
+  void continue_at(std::int64_t length);
+
+  // Rank 0, for a checkpoint: flushes and returns the file's length in bytes (0 on other ranks).
+  // A failed write is reported by the next flush().
+  std::int64_t length_on_root();
+
+  const std::string &path() const { return path_; }
 
   // Rank 0: appends text (a printf format). After a failed write nothing more is written, and
   // the next flush reports the failure. Other ranks: nothing.
@@ -50,6 +67,8 @@ class RootCsvFile {
   std::string style_;
   FILE *file_ = nullptr;
   std::string path_;
+  std::string header_;
+  bool begun_ = false;
   int error_number_ = 0;  // errno of the first failed write, 0 while all went well
   bool reported_ = false;
 };

@@ -18,6 +18,21 @@ ValveSchedule::ValveSchedule(int valves) {
   intervals_.resize(static_cast<std::size_t>(valves));
 }
 
+std::vector<Opening> ValveSchedule::openings() const {
+  std::vector<Opening> all;
+  for (std::size_t v = 0; v < intervals_.size(); ++v)
+    for (const Interval& i : intervals_[v]) all.push_back({static_cast<int>(v), i.open, i.close});
+  return all;
+}
+
+ValveSchedule ValveSchedule::restored(int valves, const std::vector<Opening>& openings, long scheduled, long late) {
+  ValveSchedule schedule(valves);
+  for (const Opening& o : openings) schedule.add(o, -HUGE_VAL);
+  schedule.scheduled_ = scheduled;
+  schedule.late_ = late;
+  return schedule;
+}
+
 ValveSchedule::Outcome ValveSchedule::add(const Opening& opening, double now) {
   if (opening.valve < 0 || opening.valve >= valves())
     throw std::out_of_range("valve " + std::to_string(opening.valve) + " does not exist (valves 0 to " +

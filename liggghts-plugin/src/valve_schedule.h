@@ -38,6 +38,12 @@ class ValveSchedule {
   /// True if no valve will open at t or later (nothing scheduled).
   bool idle_after(double t) const;
 
+  /// Every interval still scheduled (merged), by valve and time: with late() and scheduled(),
+  /// all a checkpoint needs to restore the schedule.
+  std::vector<Opening> openings() const;
+  /// The schedule that openings() and the counts describe (throws as add() does).
+  static ValveSchedule restored(int valves, const std::vector<Opening>& openings, long scheduled, long late);
+
   int valves() const noexcept { return static_cast<int>(intervals_.size()); }
   long late() const noexcept { return late_; }
   long scheduled() const noexcept { return scheduled_; }

@@ -130,7 +130,8 @@ def table2_factors(reduced=False):
 # before the first body reaches the camera window, the valves' opening time and neighbour rule, the camera's
 # frame rate (its frame 0 after a fork is placed on the run's own frame times) and its
 # centroid error. The camera window is compared apart: a fork serves windows up to its own.
-PER_RUN_VARIABLES = ("out_dir", "geometry_dir", "t_end", "fork", "fork_file")
+# Checkpoints change nothing in a run's physics: a run with them continues a fork made without.
+PER_RUN_VARIABLES = ("out_dir", "geometry_dir", "t_end", "fork", "fork_file", "checkpoint_every")
 AFTER_WINDOW_VARIABLES = ("valve_duration", "valve_neighbor_radius", "frame_rate", "camera_noise", "camera_noise_seed")
 # in.sorter variables run-case gives every run of a packing, whatever its case: the seeds and
 # where the input lives. No named case sets them, so fork_home leaves them out; run-case's

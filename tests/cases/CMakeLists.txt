@@ -50,13 +50,15 @@ if(cases_launcher AND cases_python3)
     add_test(NAME cases_staged COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-staged-test ${CMAKE_CURRENT_BINARY_DIR}/staged)
     set_tests_properties(cases_staged PROPERTIES LABELS "cases;scene" TIMEOUT 600
                          ENVIRONMENT "${cases_env};SORTER_TRACKER=$<TARGET_FILE:sorter-tracker>")
-    # A run killed outright continues from its checkpoint (run-case --resume), on 1 and 2 ranks.
+    # A run killed outright continues from its checkpoint (run-case --resume), on 1 and 2 ranks; on one,
+    # a ground truth with every record hook too.
     add_test(NAME cases_checkpoint
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-checkpoint-test ${CMAKE_CURRENT_BINARY_DIR}/checkpoint)
     add_test(NAME cases_checkpoint_np2
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-checkpoint-test ${CMAKE_CURRENT_BINARY_DIR}/checkpoint-np2 --np 2)
     set_tests_properties(cases_checkpoint cases_checkpoint_np2
                          PROPERTIES LABELS "cases;scene" ENVIRONMENT "${cases_env}" TIMEOUT 300)
+    set_tests_properties(cases_checkpoint PROPERTIES TIMEOUT 900)
     set_tests_properties(cases_checkpoint_np2 PROPERTIES PROCESSORS 2)
   endif()
   set_tests_properties(cases_drop_restitution cases_bad_input cases_run_interrupted cases_hood_impact

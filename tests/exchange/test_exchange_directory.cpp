@@ -190,3 +190,32 @@ TEST_CASE("a recorded run lists its frames in order and reads them checked", "[e
   CHECK_THROWS_WITH(x.published_frames(), Contains("frame_00000011.txt.lock exists"));
   CHECK_THROWS_WITH(ExchangeDirectory(d.path / "none").published_frames(), Contains("is not a directory"));
 }
+
+TEST_CASE("a recording continued from a checkpoint loses what was written after it", "[exchange]") {
+  TemporaryDirectory d;
+  const ExchangeDirectory x(d.path);
+  for (long k = 0; k < 6; ++k) {
+    Frame f;
+    f.index = k;
+    f.time = 0.005 * static_cast<double>(k);
+    x.write_frame(f);
+  }
+  touch(d.path / "frame_00000006.txt.lock");  // killed while writing frame 6
+  x.write_end();
+  touch(d.path / "frame_notes.txt");
+
+  x.prepare_to_continue_recording(4);  // the checkpoint came after frame 3
+  CHECK(x.published_frames() == std::vector<long>{0, 1, 2, 3});
+  CHECK_FALSE(fs::exists(d.path / "frame_00000006.txt.lock"));
+  CHECK_FALSE(fs::exists(d.path / ExchangeDirectory::end_marker));
+  CHECK(fs::exists(d.path / "frame_notes.txt"));  // not an exchange file
+  Frame next;
+  next.index = 4;
+  next.time = 0.02;
+  CHECK_NOTHROW(x.write_frame(next));
+
+  CHECK_THROWS_WITH(x.prepare_to_continue_recording(9), Contains("frame_00000008.txt is missing") &&
+                                                            Contains("not the recording that the checkpoint continues"));
+  x.write_nozzle_commands(NozzleCommands{0, {}});
+  CHECK_THROWS_WITH(x.prepare_to_continue_recording(5), Contains("a lock-step exchange cannot be continued"));
+}

@@ -33,15 +33,17 @@ def run_scenes(description, scenes):
 
 
 def run_scene(args, scene_dir, input_name, run_name, np=1, files=(), variables=None, expect_failure=False,
-              file_size_limit=None):
+              file_size_limit=None, fresh=True):
     """Copies the input and `files` (relative to scene_dir, or absolute) into workdir/run_name and runs
     the launcher there; with file_size_limit, no file it writes can grow beyond that many bytes
-    (limit_file_size.py: a full disk).
+    (limit_file_size.py: a full disk). The directory is made anew, unless not fresh (a run that
+    continues the one before it there).
     Returns (run directory, combined screen output). Fails the test if the run fails (or succeeds
     when expect_failure)."""
     run_dir = os.path.join(args.workdir, run_name)
-    shutil.rmtree(run_dir, ignore_errors=True)
-    os.makedirs(run_dir)
+    if fresh:
+        shutil.rmtree(run_dir, ignore_errors=True)
+    os.makedirs(run_dir, exist_ok=True)
     for name in (input_name,) + tuple(files):
         shutil.copy(os.path.join(scene_dir, name), run_dir)
     command = ["nice", args.launcher, "-in", input_name, "-log", "log.liggghts"]

@@ -15,6 +15,8 @@ from sorter_cases.catalogue import table2_factors  # noqa: E402
 from sorter_cases.programs import project_program  # noqa: E402
 
 TRACKER = project_program("sorter-tracker")  # what run-study calls the tracker here
+# A ground truth is continued if it ran before (kept or resumed), with a checkpoint every 0.5 s.
+TRUTH = " --continue --var checkpoint_every 0.5 --model none"
 
 
 def run(*args):
@@ -28,7 +30,7 @@ class RunStudy(unittest.TestCase):
         lines = r.stdout.splitlines()
         self.assertEqual(len(lines), 2 * 2 * 5)  # cases x seeds x (truth, replay, accuracy, 2 models)
         first = lines[:5]
-        self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
+        self.assertTrue(first[0].endswith("run-case base --seed 1 --results /r --fork" + TRUTH))
         # The tracker and the scoring fly to the jets of the ground truth's own geometry.
         self.assertIn("replay /r/base/1/frames @/r/base/1/geometry/tracker.args --predictions /r/base/1/tracker-replay.csv",
                       first[1])
@@ -36,8 +38,17 @@ class RunStudy(unittest.TestCase):
                       first[2])
         # Sorting runs are flight stages of the ground truth's bodies, after it.
         self.assertTrue(first[3].endswith("--model tracking --staged") and first[4].endswith("--model linescan --staged"))
-        self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --fork --model none"))
-        self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --fork --model none"))
+        self.assertTrue(lines[5].endswith("run-case base --seed 2 --results /r --fork" + TRUTH))
+        self.assertTrue(lines[10].endswith("run-case maize --seed 1 --results /r --fork" + TRUTH))
+
+    def test_ground_truths_keep_checkpoints_as_asked(self):
+        r = run("base", "--seeds", "1", "--models", "idealcv", "--checkpoint-every", "0", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(r.stdout.splitlines()[0].endswith("--fork --continue --model none"))
+        for bad in ("-1", "nan", "1e5"):
+            r = run("base", "--checkpoint-every", bad, "--dry-run")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("--checkpoint-every expects simulated seconds", r.stderr)
 
     def test_a_chain_shares_its_fork_unless_told_not_to(self):
         r = run("base", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
@@ -64,7 +75,7 @@ class RunStudy(unittest.TestCase):
         r = run("rate-100", "base", "--seeds", "2", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
-        self.assertTrue(lines[0].endswith("run-case base --seed 1 --results /r --fork --model none"))
+        self.assertTrue(lines[0].endswith("run-case base --seed 1 --results /r --fork" + TRUTH))
         mine = [line for line in lines if "rate-100" in line]
         self.assertEqual(len(mine), 2 * 4)  # crop, replay, accuracy, sorting run per seed
         self.assertIn("crop-frames /r/base/1/frames /r/base/1/truth.csv /r/rate-100/1 --x-min -0.1 --rate 100 "
@@ -79,12 +90,12 @@ class RunStudy(unittest.TestCase):
         mine = [line for line in r.stdout.splitlines() if "rate-100" in line]
         self.assertTrue(mine[0].endswith("run-case rate-100 --seed 1 --results /r --fork --model tracking"))
         self.assertIn("crop-frames /r/base/1/frames", mine[1])
-        self.assertNotIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
+        self.assertNotIn("run-case rate-100 --seed 1 --results /r --fork" + TRUTH, r.stdout)
         # Alone, or without forks against a longer window, a case records what it needs.
         r = run("rate-100", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
-        self.assertIn("run-case rate-100 --seed 1 --results /r --fork --model none", r.stdout)
+        self.assertIn("run-case rate-100 --seed 1 --results /r --fork" + TRUTH, r.stdout)
         r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
-        self.assertIn("run-case base --seed 1 --results /r --fork --model none", r.stdout)   # another fork
+        self.assertIn("run-case base --seed 1 --results /r --fork" + TRUTH, r.stdout)   # another fork
         r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--no-fork", "--dry-run", "--results", "/r")
         self.assertIn("crop-frames /r/window-0.15/1/frames /r/window-0.15/1/truth.csv /r/base/1 --x-min -0.1", r.stdout)
 
@@ -317,7 +328,8 @@ class RunStudy(unittest.TestCase):
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
         self.assertEqual(len(runs), 3)  # base: ground truth and tracking; rate-100: tracking (a crop of base's)
         for line in runs:
-            self.assertIn("--fork --var camera_noise 0.0003 --model", line)
+            self.assertIn("--fork --var camera_noise 0.0003 " + ("--continue" if line.endswith("none") else "--model"),
+                          line)
         self.assertIn("crop-frames /r/base/1/frames", r.stdout)
         self.assertNotIn("--noise", r.stdout)  # the recording's own errors, not a second draw
         # The replay is told the camera's noise the study knows (without it, it estimates it).
@@ -333,7 +345,8 @@ class RunStudy(unittest.TestCase):
         runs = [line for line in r.stdout.splitlines() if "run-case" in line]
         self.assertEqual(len(runs), 2)
         for line in runs:
-            self.assertIn("run-case base --seed 1 --results /r --np 2 --fork --model", line)
+            self.assertIn("run-case base --seed 1 --results /r --np 2 --fork " +
+                          ("--continue" if line.endswith("none") else "--model"), line)
 
 
 if __name__ == "__main__":

@@ -100,3 +100,27 @@ TEST_CASE("Schedule files: one opening per line, strict errors with file and lin
   std::remove(path.c_str());
   CHECK_THROWS_WITH(sorter::jet::read_schedule("no/such/schedule", 16), Catch::Contains("no/such/schedule: cannot open"));
 }
+
+TEST_CASE("A schedule restored from its openings and counts is the same schedule", "[schedule]") {
+  ValveSchedule schedule(3);
+  schedule.add({0, 0.10, 0.20}, 0.0);
+  schedule.add({0, 0.15, 0.25}, 0.0);  // merges with the first
+  schedule.add({2, 0.30, 0.35}, 0.0);
+  schedule.add({1, 0.01, 0.02}, 0.05);  // expired
+  const std::vector<Opening> openings = schedule.openings();
+  REQUIRE(openings.size() == 2);
+  CHECK(openings[0].valve == 0);
+  CHECK(openings[0].open == 0.10);
+  CHECK(openings[0].close == 0.25);
+  CHECK(openings[1].valve == 2);
+
+  ValveSchedule restored = ValveSchedule::restored(3, openings, schedule.scheduled(), schedule.late());
+  CHECK(restored.scheduled() == 4);
+  CHECK(restored.late() == 1);
+  for (const double t : {0.05, 0.10, 0.2499, 0.25, 0.30, 0.34, 0.35})
+    for (int valve = 0; valve < 3; ++valve) {
+      CAPTURE(t, valve);
+      CHECK(restored.is_open(valve, t) == schedule.is_open(valve, t));
+    }
+  CHECK_THROWS_AS(ValveSchedule::restored(2, openings, 4, 1), std::out_of_range);  // valve 2 of a 2-valve bar
+}

@@ -18,14 +18,23 @@ camera_timeout  the case of the issue: a lock-step camera whose tracker never an
                 made before is in the file, which ends with the marker.
 abort           a clump enters a nozzle bar that has no shape for it: Error::one, which aborts MPI
                 (one rank only: on several ranks the aborting rank cannot gather the others' rows).
+checkpoint      all fixes; a run writes a checkpoint at step 3000 (t = 0.03 s, while the clumps
+                cross x = 0, some departures still provisional) and goes on to step 7000, as a run
+                killed after its checkpoint leaves its files; in.continue then continues it from the
+                checkpoint to step 10000 in the same directory. Every record must be that of the same run made
+                in one go: the rows up to the checkpoint byte for byte, the rest to 1e-9 (granular
+                restarts need not be bit-exact), nothing that the first run wrote after its
+                checkpoint left over, no row twice, the frames numbered on without a gap.
 With --np 2 the bodies cross the boundary between the ranks' subdomains at x = 0."""
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, ".."))
+sys.path.insert(0, os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "scripts"))
 import scene_runner as sr  # noqa: E402
+from continued_records import continued_frames_problems, continued_record_problems  # noqa: E402
 from sorter_eval.tables import read_table  # noqa: E402
 
 # style: (fix command with its file, the file's name)
@@ -56,11 +65,12 @@ def inputs(args, name, records, before_bodies="# none\n"):
     return tuple(sr.write_files(os.path.join(args.workdir, "inputs", name), texts))
 
 
-def run(args, name, records, steps, error_step=NO_ERROR, before_bodies="# none\n", **options):
+def run(args, name, records, steps, error_step=NO_ERROR, before_bodies="# none\n", checkpoint_step=0, **options):
     return sr.run_scene(args, HERE, "in.records", name, np=options.pop("np", args.np),
                         files=inputs(args, name, records, before_bodies),
                         variables=dict(before_bodies="before_bodies.txt", records="records.txt",
-                                       error_step=error_step, steps=steps), **options)
+                                       error_step=error_step, steps=steps, checkpoint_step=checkpoint_step),
+                        **options)
 
 
 def only_error(screen, run_name):
@@ -160,6 +170,38 @@ def check_abort(args):
     check_crossings_before(reference_dir, run_dir)
 
 
+CHECKPOINT_STEP = 3000
+
+
+def check_checkpoint(args):
+    records = [c.format(n) for c, n in RECORDS.values()]
+    whole, _ = run(args, "whole", records, 7000, checkpoint_step=CHECKPOINT_STEP)
+    legs, _ = run(args, "legs", records, 4000, checkpoint_step=CHECKPOINT_STEP)
+    checkpoint_time = CHECKPOINT_STEP * 1e-5
+    past = [row for row in lines_of(os.path.join(legs, "crossings.csv"))[1:] if float(row.split(",")[7]) > checkpoint_time]
+    frames_left = len(os.listdir(os.path.join(legs, "exchange")))
+    sr.check(past, "the first run made no crossing after its checkpoint: nothing to cut, the scene tests nothing")
+    sr.run_scene(args, HERE, "in.continue", "legs", np=args.np, fresh=False,
+                 variables=dict(before_bodies="before_bodies.txt", records="records.txt", steps=7000))
+    print("the first run left %d crossings and %d exchange files past its checkpoint" % (len(past), frames_left))
+    time_columns = {"crossings.csv": 7, "predictions.csv": 4, "departures.csv": 2, "separation.csv": None,
+                    "truth.csv": None}
+    for _, name in RECORDS.values():
+        problems, summary = continued_record_problems(name, lines_of(os.path.join(whole, name)),
+                                                      lines_of(os.path.join(legs, name)), checkpoint_time,
+                                                      time_columns[name])
+        for problem in problems:
+            sr.check(False, problem)
+        print(summary)
+    exchange = {"whole": os.path.join(whole, "exchange"), "continued": os.path.join(legs, "exchange")}
+    frames = {which: sorted(os.listdir(d)) for which, d in exchange.items()}
+    for problem in continued_frames_problems(frames["whole"], frames["continued"],
+                                             lambda f, which: lines_of(os.path.join(exchange[which], f))):
+        sr.check(False, problem)
+    print("exchange: %d files, as the run made in one go" % len(frames["continued"]))
+
+
 if __name__ == "__main__":
     sr.run_scenes(__doc__, {"disk_full": check_disk_full, "error_exit": check_error_exit,
-                            "camera_timeout": check_camera_timeout, "abort": check_abort})
+                            "camera_timeout": check_camera_timeout, "abort": check_abort,
+                            "checkpoint": check_checkpoint})

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -167,6 +168,33 @@ void ExchangeDirectory::prepare_for_new_run() const {
       throw ExchangeError("exchange directory " + directory_.string() + " already holds " + name +
                           " from an earlier run: give every run a fresh directory");
     }
+  }
+}
+
+void ExchangeDirectory::prepare_to_continue_recording(long next_frame) const {
+  if (next_frame > 0 && !is_published(frame_file_name(next_frame - 1))) {
+    throw ExchangeError(file(frame_file_name(next_frame - 1)).string() + " is missing: " + directory_.string() +
+                        " is not the recording that the checkpoint continues (it had written " +
+                        std::to_string(next_frame) + " frames)");
+  }
+  constexpr std::string_view prefix = "frame_";
+  std::vector<fs::path> after_checkpoint;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory_)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("nozzles_", 0) == 0) {
+      throw ExchangeError(directory_.string() + " holds " + name +
+                          ": a lock-step exchange cannot be continued from a checkpoint (the tracker's state is in none)");
+    }
+    const bool end = name == end_marker || name == std::string(end_marker) + ".lock";
+    const bool frame = name.rfind(prefix.data(), 0) == 0 && name.size() > prefix.size() &&
+                       std::isdigit(static_cast<unsigned char>(name[prefix.size()])) &&
+                       std::stol(name.substr(prefix.size())) >= next_frame;
+    if (end || frame) after_checkpoint.push_back(entry.path());
+  }
+  for (const fs::path& p : after_checkpoint) {
+    boost::system::error_code error;
+    fs::remove(p, error);
+    if (error) throw ExchangeError("cannot remove " + p.string() + ", written after the checkpoint: " + error.message());
   }
 }
 

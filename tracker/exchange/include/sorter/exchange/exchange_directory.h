@@ -65,6 +65,11 @@ public:
   /// Creates the directory if needed, checks it is writable and refuses one that already
   /// holds exchange files of an earlier run.
   void prepare_for_new_run() const;
+  /// For a recording continued from a checkpoint at which frames 0 .. next_frame - 1 were
+  /// written: removes what the run wrote after it (frames from next_frame on, their locks, the
+  /// end marker). Refuses a directory without frame next_frame - 1, or with nozzle commands (a
+  /// lock-step exchange: the tracker's state is in no checkpoint).
+  void prepare_to_continue_recording(long next_frame) const;
   void write_frame(const Frame& frame) const;
   NozzleCommands wait_nozzle_commands(long frame) const;
   void write_end() const;
