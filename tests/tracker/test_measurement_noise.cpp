@@ -142,3 +142,28 @@ TEST_CASE("triples the estimate cannot use are skipped; bad parameters refused",
   q.window = 0;
   CHECK_THROWS_AS(MeasurementNoiseEstimator{q}, std::invalid_argument);
 }
+
+TEST_CASE("a full window waits for a share of it to be renewed: the cost per sample is bounded", "[noise]") {
+  MeasurementNoiseParameters p;
+  p.window = 100;
+  p.min_samples = 1;
+  p.refresh_every = 1;
+  p.refresh_share = 0.25;
+  MeasurementNoiseEstimator e(p);
+  const auto triple = [&](double jitter) {
+    return e.add({0.0, Position(0.0, 0.0)}, {0.005, Position(0.005, 0.0)}, {0.01, Position(0.01 + jitter, jitter)});
+  };
+  // Every sample larger than the one before: each renewal moves the median, so a refresh shows.
+  double jitter = 1e-4;
+  const auto next = [&] { return triple(jitter += 1e-5); };
+  for (int k = 0; k < 50; ++k) next();  // 100 samples: the window is full
+  CHECK(e.refresh());
+  for (int k = 0; k < 12; ++k) next();  // 24 new samples, below a quarter of 100
+  CHECK_FALSE(e.refresh());
+  const double before = e.sigma();
+  next();  // 26
+  CHECK(e.refresh());
+  CHECK(e.sigma() > before);
+  p.refresh_share = 1.5;
+  CHECK_THROWS_AS(MeasurementNoiseEstimator(p), std::invalid_argument);
+}

@@ -25,6 +25,9 @@ MeasurementNoiseEstimator::MeasurementNoiseEstimator(MeasurementNoiseParameters 
   if (parameters_.window < 1 || parameters_.min_samples < 1 || parameters_.refresh_every < 1) {
     throw std::invalid_argument("measurement noise: window, min samples and refresh interval must be >= 1");
   }
+  if (!(parameters_.refresh_share >= 0.0 && parameters_.refresh_share <= 1.0)) {
+    throw std::invalid_argument("measurement noise: the refresh share must lie in [0, 1]");
+  }
   recent_.resize(static_cast<std::size_t>(parameters_.window));
   sigma_ = std::max(parameters_.prior_sigma, parameters_.floor_sigma);
 }
@@ -53,7 +56,9 @@ void MeasurementNoiseEstimator::push(double normalised) {
 }
 
 bool MeasurementNoiseEstimator::refresh() {
-  if (samples_ < parameters_.min_samples || since_refresh_ < parameters_.refresh_every) return false;
+  const double due = std::max(static_cast<double>(parameters_.refresh_every),
+                              parameters_.refresh_share * static_cast<double>(filled_));
+  if (samples_ < parameters_.min_samples || static_cast<double>(since_refresh_) < due) return false;
   since_refresh_ = 0;
   scratch_.assign(recent_.begin(), recent_.begin() + static_cast<std::ptrdiff_t>(filled_));
   const auto middle = scratch_.begin() + static_cast<std::ptrdiff_t>(filled_ / 2);

@@ -14,7 +14,8 @@ struct MeasurementNoiseParameters {
   double floor_sigma = 1e-6;  ///< the estimate never goes below this [m]
   int window = 4000;          ///< most recent samples the estimate is taken over
   int min_samples = 200;      ///< samples before the estimate replaces the prior
-  int refresh_every = 256;    ///< new samples before refresh() recomputes the estimate
+  int refresh_every = 256;    ///< new samples before refresh() recomputes the estimate, at least
+  double refresh_share = 0.25;  ///< and at least this share of the samples in the window
 };
 
 /// One measured centre of a track and its time.
@@ -44,9 +45,11 @@ public:
   /// non-increasing times, or with a spacing ratio beyond 100 (a gap that makes the
   /// difference all velocity error), are skipped. Returns whether the triple was used.
   bool add(const TimedPosition& first, const TimedPosition& second, const TimedPosition& third);
-  /// Recomputes the estimate once min_samples have been seen and refresh_every new ones since
-  /// the last time (a median over the window: called once per frame, not per sample).
-  /// Returns true when the estimate changed.
+  /// Recomputes the estimate once min_samples have been seen and, since the last time, both
+  /// refresh_every new ones and refresh_share of the window's (a median over the window: called
+  /// once per frame, not per sample). The share bounds the cost per sample however crowded the
+  /// frames are (a median of n samples every n/4 new ones), while a young window, whose
+  /// estimate moves most, is refreshed often. Returns true when the estimate changed.
   bool refresh();
 
   /// The current estimate [m]: the prior until min_samples samples, then the robust scale of
