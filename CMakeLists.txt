@@ -13,6 +13,22 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(SORTER_BUILD_PLUGIN "Build the LIGGGHTS launcher and fix styles (needs libliggghts-dev, MPI)" ON)
 option(SORTER_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SORTER_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(SORTER_FUZZ "Build the fuzz harnesses with libFuzzer, ASan and UBSan (clang; scripts/fuzz)" OFF)
+option(SORTER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
+
+if(SORTER_SANITIZE)
+  add_compile_options(-g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(SORTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SORTER_FUZZ needs clang (libFuzzer): configure with CXX=clang++ (scripts/fuzz does)")
+  endif()
+  # Every library the harnesses link is instrumented for coverage and checked by the sanitizers.
+  add_compile_options(-g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Our own targets get strict warnings; third-party headers (LIGGGHTS, Eigen) are included as SYSTEM.
 function(sorter_target_warnings target)
@@ -70,7 +86,9 @@ export PATH="@CMAKE_BINARY_DIR@/bin:@CMAKE_SOURCE_DIR@/scripts:$PATH"
 export SORTER_BUILD_DIR="@CMAKE_BINARY_DIR@"
 ]=])
 
-if(SORTER_BUILD_TESTS)
+if(SORTER_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(SORTER_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
   add_subdirectory(tests)

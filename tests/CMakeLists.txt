@@ -18,7 +18,7 @@ function(sorter_add_catch_test name)
   catch_discover_tests(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
-foreach(area exchange tracker plugin openfoam cases scripts docs)
+foreach(area exchange tracker plugin openfoam cases scripts docs fuzz)
   # The plugin's tests need the plugin: a tracker-only build (-DSORTER_BUILD_PLUGIN=OFF) skips them.
   if(area STREQUAL "plugin" AND NOT TARGET sorter-liggghts)
     message(STATUS "tests/plugin: no sorter-liggghts in this build (SORTER_BUILD_PLUGIN=OFF), skipped")
