@@ -9,6 +9,10 @@ add_test(NAME openfoam_export_analytic
 set_tests_properties(openfoam_export_analytic PROPERTIES LABELS "openfoam;unit" TIMEOUT 120
                      ENVIRONMENT "${openfoam_env}")
 
+add_test(NAME openfoam_coarsen
+         COMMAND ${SORTER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_coarsen.py)
+set_tests_properties(openfoam_coarsen PROPERTIES LABELS "openfoam;unit" TIMEOUT 60)
+
 # CI: the quick mesh on 2 ranks, converged (the export checks it) and within the stated
 # tolerance of the committed (fine) field; see docs/openfoam-case.md for the measured error.
 add_test(NAME openfoam_quick_case
