@@ -6,6 +6,8 @@
 //   memory [HOURS]        resident memory over a long replay-like run (parse, track, write)
 //   coincident [N]        N detections at one point against N spread over the window, frame by
 //                         frame side by side in one run (docs/tracker.md, "Numerical stability")
+//   extremes              empty, single, crowded, coincident, too fast, dropped frames and noisy
+//                         cameras: coverage, error at the jets and CPU per frame (docs/stability.md)
 // Run on a quiet machine with `nice`; quote ratios, not absolute times.
 #include <algorithm>
 #include <chrono>
@@ -257,6 +259,110 @@ int run_coincident(int n) {
   return 0;
 }
 
+// Bodies on straight lines across the window at known speeds, for the tracker's extreme cases:
+// where each crosses the (vertical) jets' plane of bench_scene() is known exactly, since the
+// horizontal speed stays constant in free flight.
+struct ExtremeCase {
+  const char* name;
+  int bodies_in_window;   ///< about this many bodies in the window at a time
+  double speed;           ///< [m/s] along the belt
+  double noise;           ///< centroid error, SD per axis [m]
+  int copies;             ///< each body reported this many times, at one point
+  int frame_step;         ///< every frame_step-th frame of 200 Hz is delivered
+};
+
+int run_extremes() {
+  const ExtremeCase cases[] = {
+      {"no body (empty frames)", 0, 1.1, 0.0, 1, 1},
+      {"one body at a time", 1, 1.1, 0.0, 1, 1},
+      {"200 bodies", 200, 1.1, 0.0, 1, 1},
+      {"5000 bodies", 5000, 1.1, 0.0, 1, 1},
+      {"200 bodies, each reported 3 times at one point", 200, 1.1, 0.0, 3, 1},
+      {"a body through the window within one frame (25 m/s)", 20, 25.0, 0.0, 1, 1},
+      {"every other frame dropped (100 of 200 Hz)", 200, 1.1, 0.0, 1, 2},
+      {"0.3 mm camera", 200, 1.1, 3e-4, 1, 1},
+      {"1 mm camera", 200, 1.1, 1e-3, 1, 1},
+      {"2 mm camera", 200, 1.1, 2e-3, 1, 1},
+  };
+  constexpr double frame_rate = 200.0, window = 0.1, jets_x = 0.075, seconds = 2.0;
+  std::printf("| case | frames | detections per frame | bodies crossing | predicted (coverage) | repeated | "
+              "time error median [ms] | time error IQR [ms] | CPU per frame median / max [ms] |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  for (const ExtremeCase& c : cases) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    struct Body {
+      double t_enter, y, vx, t_cross;
+      bool predicted = false;
+    };
+    std::vector<Body> bodies;
+    const double rate = c.bodies_in_window * c.speed / window;  // arrivals per second
+    double next_arrival = 0.0;
+    Tracker tracker{bench_scene()};
+    std::vector<double> cpu, errors;
+    std::vector<std::vector<int>> body_of_row;  // per delivered frame: which body each row shows
+    long frames = 0, detections = 0, repeated = 0;
+    const long steps = static_cast<long>(seconds * frame_rate);
+    for (long k = 0; k < steps; ++k) {
+      const double t = static_cast<double>(k) / frame_rate;
+      while (rate > 0.0 && next_arrival <= t) {
+        const double vx = c.speed * (1.0 - 0.05 * unit(rng));
+        bodies.push_back({next_arrival, (2.0 * unit(rng) - 1.0) * 0.085, vx, next_arrival + (window + jets_x) / vx});
+        next_arrival += -std::log(1.0 - unit(rng)) / rate;
+      }
+      if (k % c.frame_step != 0) continue;
+      sorter::exchange::Frame frame;
+      frame.index = frames++;
+      frame.time = t;
+      body_of_row.emplace_back();
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        const Body& b = bodies[i];
+        const double x = -window + b.vx * (t - b.t_enter);
+        if (x < -window || x > 0.0) continue;
+        const double ex = c.noise * normal(rng), ey = c.noise * normal(rng);
+        for (int copy = 0; copy < c.copies; ++copy) {
+          frame.detections.push_back({x + ex, b.y + ey, 0, 0.0, 0.0});
+          body_of_row.back().push_back(static_cast<int>(i));
+        }
+      }
+      detections += static_cast<long>(frame.detections.size());
+      const double start = thread_cpu_seconds();
+      const FrameResult& result = tracker.process(frame);
+      cpu.push_back(thread_cpu_seconds() - start);
+      for (const Prediction& p : result.predictions) {
+        // The body this prediction is for: the one its track's last detection showed.
+        Body& body = bodies[static_cast<std::size_t>(body_of_row[static_cast<std::size_t>(p.last_frame)]
+                                                               [static_cast<std::size_t>(p.last_row)])];
+        if (body.predicted) {
+          ++repeated;
+          continue;
+        }
+        body.predicted = true;
+        errors.push_back(body.t_cross - p.t_bar);
+      }
+    }
+    // Bodies that left the window while the camera looked, after the first frame.
+    const double last = static_cast<double>(steps - 1) / frame_rate;
+    long crossing = 0, predicted = 0;
+    for (const Body& b : bodies) {
+      const double t_exit = b.t_enter + window / b.vx;
+      if (t_exit > last || b.t_enter < 0.0) continue;
+      ++crossing;
+      predicted += b.predicted ? 1 : 0;
+    }
+    const auto ms = [](double seconds_value) { return seconds_value * 1e3; };
+    const std::string median = errors.empty() ? "-" : std::to_string(ms(percentile(errors, 0.5))).substr(0, 6);
+    const std::string iqr = errors.empty() ? "-" : std::to_string(ms(percentile(errors, 0.75) - percentile(errors, 0.25))).substr(0, 6);
+    std::printf("| %s | %ld | %.0f | %ld | %ld (%.3f) | %ld | %s | %s | %.3f / %.3f |\n", c.name, frames,
+                static_cast<double>(detections) / static_cast<double>(frames), crossing, predicted,
+                crossing ? static_cast<double>(predicted) / static_cast<double>(crossing) : 1.0, repeated,
+                median.c_str(), iqr.c_str(), ms(percentile(cpu, 0.5)), ms(percentile(cpu, 1.0)));
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 long resident_kib() {
   std::ifstream status("/proc/self/status");
   for (std::string line; std::getline(status, line);) {
@@ -309,13 +415,15 @@ int main(int argc, char** argv) {
     }
     if (what == "memory") return run_memory(number(1.0));
     if (what == "coincident") return run_coincident(static_cast<int>(number(1000)));
+    if (what == "extremes") return run_extremes();
   } catch (const std::exception& error) {
     std::cerr << "sorter-bench-tracker: " << error.what() << '\n';
     return 1;
   }
   const bool asked = what == "--help" || what == "-h";
   (asked ? std::cout : std::cerr)
-      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS [N]] | memory [HOURS] | coincident [N]\n"
+      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS [N]] | memory [HOURS] | coincident [N] | "
+         "extremes\n"
          "(docs/benchmarks.md, \"Tracker\", says what each measures)\n";
   return asked ? 0 : 2;
 }
