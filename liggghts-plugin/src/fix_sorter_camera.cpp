@@ -231,8 +231,7 @@ void FixSorterCamera::post_run() {
 ------------------------------------------------------------------------- */
 
 void FixSorterCamera::write_restart(FILE *fp) {
-  const std::int64_t truth_length = truth_ ? truth_->length_on_root() : -1;
-  if (truth_) truth_->flush();
+  const std::int64_t truth_length = truth_ ? truth_->checkpoint_length() : -1;
   if (comm->me != 0) return;
   StateWriter state(style_name, kStateVersion);
   state.put(directory_);

@@ -114,8 +114,7 @@ void FixSorterCrossings::post_run() { flush(); }
 // position and velocity need nothing of earlier steps, see step_crossings.h).
 void FixSorterCrossings::write_restart(FILE *fp) {
   flush();
-  const std::int64_t length = file_->length_on_root();
-  file_->flush();
+  const std::int64_t length = file_->checkpoint_length();
   if (comm->me != 0) return;
   StateWriter state(kStyle, kStateVersion);
   state.put(file_->path());

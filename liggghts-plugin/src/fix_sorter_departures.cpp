@@ -256,10 +256,8 @@ void FixSorterDepartures::post_run() { flush(); }
 // may still be retracted after the checkpoint.
 void FixSorterDepartures::write_restart(FILE *fp) {
   flush();
-  const std::int64_t length = file_->length_on_root();
-  const std::int64_t contacts_length = contacts_file_ ? contacts_file_->length_on_root() : -1;
-  file_->flush();
-  if (contacts_file_) contacts_file_->flush();
+  const std::int64_t length = file_->checkpoint_length();
+  const std::int64_t contacts_length = contacts_file_ ? contacts_file_->checkpoint_length() : -1;
   if (comm->me != 0) return;
   StateWriter state(kStyle, kStateVersion);
   state.put(file_->path());

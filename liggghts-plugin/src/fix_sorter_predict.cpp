@@ -316,8 +316,7 @@ void FixSorterPredict::post_run() { flush(); }
 // every rank. The openings themselves are the actuator's state.
 void FixSorterPredict::write_restart(FILE *fp) {
   flush();
-  const std::int64_t length = file_->length_on_root();
-  file_->flush();
+  const std::int64_t length = file_->checkpoint_length();
   double counts[2];
   MPI_Reduce(counts_, counts, 2, MPI_DOUBLE, MPI_SUM, 0, world);
   std::vector<double> mine;

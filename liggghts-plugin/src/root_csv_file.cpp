@@ -60,13 +60,13 @@ void RootCsvFile::continue_at(std::int64_t length) {
   report(broadcast_text(lmp_->world, problem));
 }
 
-std::int64_t RootCsvFile::length_on_root() {
-  if (!file_) return 0;
-  begin();
+std::int64_t RootCsvFile::checkpoint_length() {
   struct stat status {};
-  if (error_number_ == 0 && std::fflush(file_) != 0) error_number_ = errno ? errno : EIO;
-  if (error_number_ == 0 && ::fstat(::fileno(file_), &status) != 0) error_number_ = errno;
-  return error_number_ == 0 ? static_cast<std::int64_t>(status.st_size) : 0;
+  std::string problem = flush_on_root();
+  if (problem.empty() && file_ && ::fstat(::fileno(file_), &status) != 0)
+    problem = "cannot read the length of " + path_ + ": " + std::strerror(errno);
+  report(broadcast_text(lmp_->world, problem));
+  return file_ ? static_cast<std::int64_t>(status.st_size) : 0;
 }
 
 void RootCsvFile::print(const char *format, ...) {

@@ -32,9 +32,9 @@ class RootCsvFile {
   // shorter than that is not the record the checkpoint continues: every rank stops, naming it.
   void continue_at(std::int64_t length);
 
-  // Rank 0, for a checkpoint: flushes and returns the file's length in bytes (0 on other ranks).
-  // A failed write is reported by the next flush().
-  std::int64_t length_on_root();
+  // Collective, for a checkpoint: flushes (a failure stops the run as flush() does) and returns
+  // the file's length in bytes on rank 0 (0 on the other ranks).
+  std::int64_t checkpoint_length();
 
   const std::string &path() const { return path_; }
 
