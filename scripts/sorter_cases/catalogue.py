@@ -139,6 +139,17 @@ AFTER_WINDOW_VARIABLES = ("valve_duration", "valve_neighbor_radius", "frame_rate
 PACKING_VARIABLES = ("seed", "dist_seed", "case_dir")
 
 
+def resumed_variables(recorded, given, checkpoint_file):
+    """The in.sorter variables of a run resumed from checkpoint_file: those it ran with
+    (recorded, from its run.json), a t_end given for the resume (the one setting that may
+    change), and the fork mode that reads the checkpoint. A run that ran to in.sorter's own
+    t_end has none in its record and keeps it so."""
+    variables = dict(recorded, fork="resume", fork_file=checkpoint_file)
+    if "t_end" in given:
+        variables["t_end"] = given["t_end"]
+    return variables
+
+
 def fork_shared(name):
     """Whether in.sorter variable `name` must be the same setting in a run and its fork."""
     return (name not in PER_RUN_VARIABLES + AFTER_WINDOW_VARIABLES + ("window_length",)

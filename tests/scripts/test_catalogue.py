@@ -10,7 +10,8 @@ import unittest
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
-from sorter_cases.catalogue import case_settings, fork_home, ground_truth_source, hook_variables  # noqa: E402
+from sorter_cases.catalogue import (case_settings, fork_home, ground_truth_source, hook_variables,
+                                    resumed_variables)  # noqa: E402
 from sorter_cases.variables import NUMERIC, SET_BY_RUN_CASE, script_variables, variable_problem  # noqa: E402
 
 
@@ -121,10 +122,6 @@ class Hooks(unittest.TestCase):
             self.assertEqual(self.hooks(case, "none"), {}, case)
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 class RunCaseVariables(unittest.TestCase):
     """The table of --var ranges against the scripts it guards."""
     case_dir = os.path.join(TOP, "cases", "sorter")
@@ -148,3 +145,21 @@ class RunCaseVariables(unittest.TestCase):
         self.assertIn("whole number", variable_problem("template_ntry", "2.5", self.case_dir, known))
         self.assertIn("expected", variable_problem("camera_noise", "inf", self.case_dir, known))
 
+
+class ResumedVariables(unittest.TestCase):
+    def test_a_run_keeps_its_own_settings_and_reads_the_checkpoint(self):
+        recorded = dict(material="peppercorns", t_end="4.5", fork="read", fork_file="/r/base-fork/3/fork.restart")
+        self.assertEqual(resumed_variables(recorded, {}, "/r/base/3/checkpoint.1.restart"),
+                         dict(material="peppercorns", t_end="4.5", fork="resume",
+                              fork_file="/r/base/3/checkpoint.1.restart"))
+
+    def test_a_given_t_end_replaces_the_recorded_one(self):
+        self.assertEqual(resumed_variables(dict(t_end="4.5"), dict(t_end="6"), "c")["t_end"], "6")
+
+    def test_a_run_to_in_sorters_own_t_end_keeps_it(self):
+        # The base case sets no t_end (in.sorter's default): its resume failed with a KeyError.
+        self.assertNotIn("t_end", resumed_variables(dict(material="peppercorns"), {}, "c"))
+
+
+if __name__ == "__main__":
+    unittest.main()
