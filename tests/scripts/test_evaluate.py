@@ -8,6 +8,8 @@ import sys
 import tempfile
 import unittest
 
+import numpy as np
+
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_eval import errors  # noqa: E402
@@ -311,10 +313,6 @@ class WronglySorted(unittest.TestCase):
         self.assertEqual(parsed[5][4:7], ["no_crossing", "", ""])
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 # Camera truth for `evaluate window`: body 1 at constant velocity in four frames, body 2 whose
 # velocity jumps between its second and third frame, body 3 seen once, body 4 seen in frames
 # 2 and 4 (not consecutive: no step). x values lie inside the 10 mm bands, away from edges.
@@ -370,6 +368,61 @@ class WindowMotion(unittest.TestCase):
         self.assertEqual(sorted(m.dvx.round(12)), [-0.2, 0.0, 0.2])
         self.assertEqual(sorted(m.dvy.round(12)), [-0.2, 0.0, 0.0])
         self.assertEqual((m.changed_steps, m.steps), (1, 5))
+
+    def test_detections_since_the_last_change_by_hand(self):
+        # Body 1 never changes (3 detections after its first), body 2 changes at its last, body 4
+        # changes between its two (non-consecutive) detections; body 3 was seen once.
+        self.assertEqual(sorted(window.window_motion(self.truth, 0.01).settled), [0, 0, 3])
+
+    def write_frames(self, times):
+        frames = os.path.join(self.tmp.name, "frames")
+        os.makedirs(frames, exist_ok=True)
+        for k, t in enumerate(times):
+            write(frames, f"frame_{k:08d}.txt", f"frame {k}\ntime {t!r}\ncount 0\n")
+        return frames
+
+    def test_told_jumps_with_exact_centres_predicts_exactly_after_a_jump(self):
+        # One body at 1.0 m/s whose velocity jumps to 1.2 m/s at t = 0.0125 s (inside the step
+        # from frame 2 to 3); positions and the crossing of x = 0.075 m worked out by hand.
+        dt, jump_at = 0.005, 0.0125
+
+        def x_at(t):
+            return -0.05 + (t if t < jump_at else jump_at + 1.2 * (t - jump_at))
+        times = [k * dt for k in range(7)]
+        rows = "".join(f"{k},0,7,{x_at(t)!r},0,{1.0 if t < jump_at else 1.2},0\n" for k, t in enumerate(times))
+        truth = write(self.tmp.name, "jump.csv", "frame,row,id,x,y,vx,vy\n" + rows)
+        t_bar = jump_at + (0.075 - x_at(jump_at)) / 1.2
+        at_plane = {7: scoring.Crossing(t_bar, 0.0, 1.2, 0.0, 1, 0.0, 0.0)}
+        ids, deviation = window.told_jumps_deviations(truth, self.frame_times(times), at_plane, 0.075, 0.0)
+        self.assertEqual(ids, [7])
+        self.assertLess(abs(deviation[0]), 1e-6)  # ms
+
+    def frame_times(self, times):
+        return window.frame_times(self.write_frames(times))
+
+    def test_told_jumps_without_a_jump_is_the_least_squares_line(self):
+        # Started diffuse with no process noise, the filter is the least-squares fit of a line
+        # to all the noisy centres (numpy's polyfit, independent): both predict the same time.
+        times = [0.1 + k * 0.005 for k in range(12)]
+        truth = write(self.tmp.name, "steady.csv", "frame,row,id,x,y,vx,vy\n" +
+                      "".join(f"{k},0,3,{-0.08 + 1.1 * (t - 0.1)!r},0,1.1,0\n" for k, t in enumerate(times)))
+        at_plane = {3: scoring.Crossing(0.2, 0.0, 1.1, 0.0, 0, 0.0, 0.0)}
+        noise = 0.0003
+        ids, deviation = window.told_jumps_deviations(truth, self.frame_times(times), at_plane, 0.075, noise, seed=5)
+        rng = np.random.default_rng(5)
+        measured = np.array([-0.08 + 1.1 * (t - 0.1) for t in times]) + rng.normal(0.0, noise, len(times))
+        slope, at_last = np.polyfit(np.array(times) - times[-1], measured, 1)
+        expected = (0.2 - (times[-1] + (0.075 - at_last) / slope)) * 1e3
+        self.assertEqual(ids, [3])
+        self.assertAlmostEqual(deviation[0], expected, delta=1e-6 * abs(expected) + 1e-9)
+
+    def test_frame_times_bad_input(self):
+        frames = self.write_frames([0.0])
+        write(frames, "frame_00000001.txt", "frame 1\nwhen 0.005\n")
+        with self.assertRaisesRegex(InputError, r"frame_00000001.txt:1: expected 'frame N' and 'time T'"):
+            window.frame_times(frames)
+        with self.assertRaisesRegex(InputError, "cannot list the frames"):
+            window.frame_times(os.path.join(self.tmp.name, "nowhere"))
 
     def test_bad_input(self):
         bad = write(self.tmp.name, "bad.csv", WINDOW_TRUTH.replace("0.7,0", "fast,0"))
@@ -471,3 +524,6 @@ class StudyTable(unittest.TestCase):
         self.assertAlmostEqual(rows[0]["time_iqr_ms"], 2.0, places=9)
         self.assertAlmostEqual(rows[0]["y_iqr_mm"], 0.2, places=9)
 
+
+if __name__ == "__main__":
+    unittest.main()
