@@ -18,3 +18,4 @@ sorter_script_test(progress_script test_progress)
 sorter_script_test(programs_script test_programs SORTER_TEST_BUILD_DIR=${CMAKE_BINARY_DIR}
                    SORTER_TEST_HAS_LAUNCHER=$<TARGET_EXISTS:sorter-liggghts>)
 sorter_script_test(sweep_tracker_script test_sweep_tracker SORTER_TEST_BUILD_DIR=${CMAKE_BINARY_DIR})
+sorter_script_test(run_stability_script test_run_stability)

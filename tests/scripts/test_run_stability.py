@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""scripts/run-stability: a table run alone replaces only its own part of docs/stability.md."""
+import importlib.machinery
+import importlib.util
+import os
+import unittest
+
+TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+loader = importlib.machinery.SourceFileLoader("run_stability", os.path.join(TOP, "scripts", "run-stability"))
+spec = importlib.util.spec_from_loader("run_stability", loader)
+run_stability = importlib.util.module_from_spec(spec)
+loader.exec_module(run_stability)
+BEGIN, END = run_stability.BEGIN, run_stability.END
+
+DOCUMENT = f"""# Stability
+
+Words before.
+
+{BEGIN}
+### First
+
+old first
+
+### Second
+
+old second
+| a | b |
+{END}
+
+## After
+"""
+
+
+class WithTables(unittest.TestCase):
+    def test_one_table_replaced_the_others_kept_in_order(self):
+        text = run_stability.with_tables(DOCUMENT, {"Second": "new second"}, ["First", "Second", "Third"])
+        self.assertEqual(text, f"# Stability\n\nWords before.\n\n{BEGIN}\n### First\n\nold first\n\n"
+                               f"### Second\n\nnew second\n{END}\n\n## After\n")
+
+    def test_a_new_table_takes_its_place_in_the_order(self):
+        text = run_stability.with_tables(DOCUMENT, {"Third": "t", "Zeroth": "z"}, ["Zeroth", "First", "Second", "Third"])
+        inside = text.split(BEGIN)[1].split(END)[0]
+        self.assertEqual([line for line in inside.splitlines() if line.startswith("### ")],
+                         ["### Zeroth", "### First", "### Second", "### Third"])
+        self.assertIn("### Second\n\nold second\n| a | b |\n\n### Third\n\nt\n", inside)
+
+
+if __name__ == "__main__":
+    unittest.main()
