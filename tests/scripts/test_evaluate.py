@@ -12,6 +12,7 @@ import numpy as np
 
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
+from sorter_eval import compare  # noqa: E402
 from sorter_eval import errors  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
 from sorter_eval import study_table  # noqa: E402
@@ -523,6 +524,77 @@ class StudyTable(unittest.TestCase):
         self.assertEqual(len(rows), 1)
         self.assertAlmostEqual(rows[0]["time_iqr_ms"], 2.0, places=9)
         self.assertAlmostEqual(rows[0]["y_iqr_mm"], 0.2, places=9)
+
+
+CROSSING_HEADER = "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz\n"
+
+
+def belt_end_row(body, color, t, y):
+    return f"{body},1,1,{color},x,0,+1,{t!r},0,{y!r},0.002,1.1,0,0\n"
+
+
+class Compare(unittest.TestCase):
+    """`evaluate compare` on a staged run (a flight stage whose ids map to its ground truth's through
+    release.csv) and a whole run of the same seed: five bodies, red but body 2; the whole run
+    crossed the belt end as the ground truth did for bodies 1, 2 and 5, body 3 later, body 4
+    not at all."""
+    colors = {1: 1, 2: 0, 3: 1, 4: 1, 5: 1}
+    staged_compartments = {1: "reject", 2: "accept", 3: "reject", 4: "reject", 5: "reject"}
+    whole_compartments = {1: "accept", 2: "reject", 3: "accept", 4: "accept", 5: "reject"}
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        top = self.tmp.name
+        truth, flight, whole = (os.path.join(top, *p) for p in (("a", "base", "1"), ("a", "base-idealcv", "1"),
+                                                                 ("b", "base-idealcv", "1")))
+        for d in (truth, flight, whole):
+            os.makedirs(d)
+        times = {b: 3.0 + 0.1 * b for b in self.colors}
+        write(truth, "crossings.csv", CROSSING_HEADER + "".join(belt_end_row(b, c, times[b], 0.01 * b)
+                                                                for b, c in self.colors.items()))
+        write(whole, "crossings.csv", CROSSING_HEADER + "".join(
+            belt_end_row(b, c, times[b] + (1e-3 if b == 3 else 0.0), 0.01 * b) for b, c in self.colors.items() if b != 4))
+        # The flight stage released the bodies in another order: its id 10 + k is the ground truth's 5 - k.
+        write(flight, "release.csv", "id,source_id,step,t\n" + "".join(f"{10 + k},{5 - k},0,0\n" for k in range(5)))
+        write(flight, "separation.csv", "id,color,compartment\n" + "".join(
+            f"{10 + k},{self.colors[5 - k]},{self.staged_compartments[5 - k]}\n" for k in range(5)))
+        write(whole, "separation.csv", "id,color,compartment\n" + "".join(
+            f"{b},{c},{self.whole_compartments[b]}\n" for b, c in self.colors.items()))
+        write(flight, "run.json", json.dumps(dict(status="finished", cpu_time_s=10.0, belt_stage=truth)))
+        write(whole, "run.json", json.dumps(dict(status="finished", cpu_time_s=200.0)))
+        self.results = [os.path.join(top, "a"), os.path.join(top, "b")]
+        self.last_shared = times[5]
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_counts_fisher_and_the_shared_belt_stage_by_hand(self):
+        (c,) = compare.compare(self.results, "base", ["tracking", "idealcv"], [1, 2])
+        self.assertEqual((c.model, c.seeds), ("idealcv", [1]))
+        self.assertEqual(c.counts, ((4, 4, 0, 1), (1, 4, 1, 1)))
+        # Red 4 of 4 against 1 of 4: the hypergeometric tables with row sums 4, 4 and column sums
+        # 5, 3 have probabilities 5, 30, 30, 5 (in 70) for 1 .. 4 in the first cell; two-sided,
+        # those as unlikely as the observed one (4): 10 / 70.
+        self.assertAlmostEqual(c.p_red, 10.0 / 70.0, places=12)
+        self.assertAlmostEqual(c.p_blue, 1.0, places=12)
+        (s,) = c.per_seed
+        # Bodies 1, 2 and 5 share the belt stage; only body 5 ended in the same compartment.
+        self.assertEqual((s.seed, s.shared, s.same_compartment, s.cpu), (1, 3, 1, (10.0, 200.0)))
+        self.assertAlmostEqual(s.last_shared, self.last_shared, places=12)
+
+    def test_command_line(self):
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "compare", *self.results, "--labels", "staged",
+                            "whole", "--out", self.tmp.name], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.tmp.name, "compare.md")) as f:
+            text = f.read()
+        self.assertIn("| idealcv | 1 | 4 of 4, 100.0 % (51.0 .. 100.0) | 1 of 4, 25.0 % (4.6 .. 69.9) | 0.14 |", text)
+        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | 10 / 200 = 0.050 |", text)
+
+    def test_a_flight_stage_without_its_release_map_is_refused(self):
+        os.remove(os.path.join(self.results[0], "base-idealcv", "1", "release.csv"))
+        with self.assertRaisesRegex(InputError, "release.csv: cannot open"):
+            compare.compare(self.results, "base", ["idealcv"], [1])
 
 
 if __name__ == "__main__":

@@ -1,0 +1,131 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Two results folders' sorting runs of one case against each other (staged against whole runs,
+two builds, two settings): per model the caught red and blue bodies ejected in each, pooled over
+the seeds, with 95 % Wilson intervals and Fisher's exact test of the two shares; per seed the
+bodies whose belt stage the two runs share (their belt-end crossings agree) and whether those
+ended in the same compartment; the CPU time of each run."""
+import json
+import os
+from dataclasses import dataclass
+
+from scipy.stats import fisher_exact
+
+from .scoring import first_crossings, sorting_quality, wilson_interval
+from .tables import InputError, read_table
+
+# Belt-end crossings that agree to this in t [s], y and z [m] are of one belt stage.
+SHARED_TOLERANCE = 1e-7
+
+
+@dataclass(frozen=True)
+class SeedComparison:
+    seed: int
+    shared: int           # bodies whose belt-end crossing agrees in both runs
+    same_compartment: int  # of those, the bodies caught in the same compartment by both
+    last_shared: float    # the latest belt-end time among them [s] (nan when none)
+    cpu: tuple            # CPU seconds of the two runs (None where the record has none)
+
+
+@dataclass(frozen=True)
+class ModelComparison:
+    model: str
+    seeds: list
+    counts: tuple  # per folder (red ejected, red caught, blue ejected, blue caught), pooled
+    p_red: float   # Fisher's exact test, two-sided, of the red shares
+    p_blue: float
+    per_seed: list  # SeedComparison
+
+
+def run_record(run_dir):
+    path = os.path.join(run_dir, "run.json")
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except FileNotFoundError:
+        return None
+    except json.JSONDecodeError as e:
+        raise InputError(f"{path}:{e.lineno}: not a run record ({e.msg})") from None
+
+
+def outcomes(run_dir):
+    """(belt-end crossings {id: (t, y, z)}, compartments {id: compartment}) of one sorting run,
+    both keyed by the bodies' ids in the belt stage: a flight stage's own ids are mapped back
+    through its release.csv, and its belt-end crossings are its ground truth's (run.json's
+    belt_stage)."""
+    record = run_record(run_dir) or {}
+    separation = read_table(os.path.join(run_dir, "separation.csv"), ("id", "compartment"))
+    belt_stage = record.get("belt_stage")
+    if belt_stage:
+        release = {r["id"]: r["source_id"] for r in read_table(os.path.join(run_dir, "release.csv"), ("id", "source_id"))}
+        missing = [r["id"] for r in separation if r["id"] not in release]
+        if missing:
+            raise InputError(f"{os.path.join(run_dir, 'release.csv')}: no source id for bodies {', '.join(missing[:5])}")
+        compartments = {int(release[r["id"]]): r["compartment"] for r in separation}
+        crossings_path = os.path.join(belt_stage, "crossings.csv")
+    else:
+        compartments = {int(r["id"]): r["compartment"] for r in separation}
+        crossings_path = os.path.join(run_dir, "crossings.csv")
+    belt_end = {body: (c.t, c.y, c.z) for body, c in first_crossings(crossings_path, 0.0).items()}
+    return belt_end, compartments
+
+
+def finished(run_dir):
+    record = run_record(run_dir)
+    return record is not None and record.get("status") == "finished"
+
+
+def compare_seed(seed, dirs):
+    (ends_a, comp_a), (ends_b, comp_b) = outcomes(dirs[0]), outcomes(dirs[1])
+    shared = [body for body, c in ends_a.items() if body in ends_b and body in comp_a and body in comp_b
+              and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c, ends_b[body]))]
+    cpu = tuple((run_record(d) or {}).get("cpu_time_s") for d in dirs)
+    return SeedComparison(seed, len(shared), sum(comp_a[b] == comp_b[b] for b in shared),
+                          max((ends_a[b][0] for b in shared), default=float("nan")), cpu)
+
+
+def compare(results, case, models, seeds, reject_color=1):
+    """ModelComparison per model whose runs of `case` finished in both results folders for at
+    least one of `seeds` (results: the two folders)."""
+    found = []
+    for model in models:
+        pairs = [(s, [os.path.join(r, f"{case}-{model}", str(s)) for r in results]) for s in seeds]
+        pairs = [(s, dirs) for s, dirs in pairs if all(finished(d) for d in dirs)]
+        if not pairs:
+            continue
+        counts = []
+        for side in (0, 1):
+            qualities = [sorting_quality(os.path.join(dirs[side], "separation.csv"), reject_color) for _, dirs in pairs]
+            counts.append((sum(q.red_rejected for q in qualities), sum(q.red for q in qualities),
+                           sum(q.blue_rejected for q in qualities), sum(q.blue for q in qualities)))
+        (ra, na, ba, nba), (rb, nb, bb, nbb) = counts
+        p_red = fisher_exact([[ra, na - ra], [rb, nb - rb]])[1] if na and nb else float("nan")
+        p_blue = fisher_exact([[ba, nba - ba], [bb, nbb - bb]])[1] if nba and nbb else float("nan")
+        found.append(ModelComparison(model, [s for s, _ in pairs], tuple(counts), p_red, p_blue,
+                                     [compare_seed(s, dirs) for s, dirs in pairs]))
+    return found
+
+
+def share(ejected, caught):
+    low, high = wilson_interval(ejected, caught)
+    return f"{ejected} of {caught}, {100.0 * ejected / caught:.1f} % ({low:.1f} .. {high:.1f})" if caught else "none caught"
+
+
+def report(comparisons, results, labels, case):
+    a, b = labels
+    lines = [f"{case}: {a} ({results[0]}) against {b} ({results[1]}); 95 % Wilson intervals, Fisher's exact test", "",
+             f"| model | seeds | {a}: correctly ejected | {b}: correctly ejected | p | {a}: falsely ejected | "
+             f"{b}: falsely ejected | p |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for c in comparisons:
+        (ra, na, ba, nba), (rb, nb, bb, nbb) = c.counts
+        lines.append(f"| {c.model} | {', '.join(map(str, c.seeds))} | {share(ra, na)} | {share(rb, nb)} | {c.p_red:.2f} | "
+                     f"{share(ba, nba)} | {share(bb, nbb)} | {c.p_blue:.2f} |")
+    lines += ["", f"| model | seed | bodies sharing the belt stage | of those, same compartment | last shared belt-end time [s] | "
+              f"CPU {a} / {b} [s] |", "| --- | --- | --- | --- | --- | --- |"]
+    for c in comparisons:
+        for s in c.per_seed:
+            ratio = f" = {s.cpu[0] / s.cpu[1]:.3f}" if all(s.cpu) else ""
+            cpu = " / ".join("-" if v is None else f"{v:.0f}" for v in s.cpu) + ratio
+            lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {cpu} |")
+    if not comparisons:
+        lines.append("\nNo model has finished runs of this case in both folders.")
+    return "\n".join(lines) + "\n"
