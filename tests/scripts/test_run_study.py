@@ -348,6 +348,20 @@ class RunStudy(unittest.TestCase):
             self.assertIn("run-case base --seed 1 --results /r --np 2 --fork " +
                           ("--continue" if line.endswith("none") else "--model"), line)
 
+    def test_a_variable_reaches_every_run_and_a_bad_one_is_refused(self):
+        r = run("maize", "--seeds", "1", "--models", "tracking", "idealcv", "--var", "dt", "1e-5", "--var",
+                "skin", "0.003", "--dry-run", "--results", "/r")
+        runs = [line for line in r.stdout.splitlines() if "run-case" in line]
+        self.assertEqual(len(runs), 3)  # the ground truth and two flight stages
+        for line in runs:
+            self.assertIn(" --var dt 1e-5 --var skin 0.003 ", line)
+        for bad, expected in ((("dt", "-1"), "--var dt -1: expected a number from 0 to 0.001 s"),
+                              (("nosuchvar", "1"), "--var nosuchvar: not a variable of cases/sorter's scripts"),
+                              (("camera_noise", "0.001"), "--var camera_noise: run-study sets it (use --camera-noise)")):
+            r = run("maize", "--var", *bad, "--dry-run")
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn(expected, r.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()
