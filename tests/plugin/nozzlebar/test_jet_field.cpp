@@ -267,3 +267,84 @@ TEST_CASE("A body sees the mean over the cubes whose centres lie inside its sphe
   CHECK(closed.in_field);
   check_vec(closed.velocity, {0, 0, 0});
 }
+
+TEST_CASE("A body at a box's edge, in the gap between two valves' boxes and across it", "[jetfield][stability]") {
+  // Two valves 30 mm apart along +y, boxes 20 mm wide (valve 0: y in [0.005, 0.025), valve 1:
+  // [0.035, 0.055)), so a 10 mm gap of no field lies between them. Every cube blows us = k + 1
+  // (its layer along the jet), which makes each cube's share visible in the mean.
+  std::string text = "format sorter-jet-field 1\nspacing 0.002\norigin -0.01 -0.01 0.0\nsize 10 10 10\ncells 1000\n";
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) text += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + " 0 0 " + std::to_string(k + 1) + "\n";
+  JetField field = JetField::parse(text, "uniform.jet");
+  JetBar bar(field.geometry(), {{0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 0.03, 2, Overlap::sum});
+  bar.set_field(std::move(field));
+
+  // Brute force over valve 0's lattice continued along the bar (cube centres at y = 0.015 +
+  // (-0.009 + 0.002 n), x = -(-0.009 + 0.002 m), z = 0.001 + 0.002 k): a centre inside the
+  // sphere and inside valve v's box counts, blowing k + 1 if v is open and 0 if not.
+  auto brute = [](const Sphere& s, const std::vector<unsigned char>& open, int& count) {
+    double sum = 0.0;
+    count = 0;
+    for (int n = -10; n < 40; ++n)
+      for (int m = -10; m < 20; ++m)
+        for (int k = -3; k < 13; ++k) {
+          const Vec3 c{-(-0.009 + 0.002 * m), 0.015 - 0.009 + 0.002 * n, 0.001 + 0.002 * k};
+          const double dx = c[0] - s.centre[0], dy = c[1] - s.centre[1], dz = c[2] - s.centre[2];
+          if (dx * dx + dy * dy + dz * dz > s.radius * s.radius || m < 0 || m > 9 || k < 0 || k > 9) continue;
+          for (int v = 0; v < 2; ++v) {
+            const double a = c[1] - (0.015 + 0.03 * v);
+            if (a < -0.01 || a >= 0.01) continue;
+            sum += open[static_cast<std::size_t>(v)] ? k + 1 : 0;
+            ++count;
+          }
+        }
+    return count ? sum / count : 0.0;
+  };
+  const std::vector<unsigned char> both{1, 1}, first_only{1, 0};
+  int expected_cells = 0;
+
+  SECTION("in the gap: no cube, no field, still air, no NaN") {
+    const std::vector<Sphere> gap{{{0.0, 0.030, 0.009}, 0.003}};
+    const BodySample s = bar.sample_body(gap, gap[0].centre, both);
+    CHECK(brute(gap[0], both, expected_cells) == 0.0);
+    CHECK(expected_cells == 0);
+    CHECK_FALSE(s.in_field);
+    CHECK(s.cells == 0);
+    check_vec(s.velocity, {0, 0, 0});
+  }
+  SECTION("half over valve 0's outer edge: only the cubes inside its box count") {
+    const Sphere edge{{0.0003, 0.0251, 0.0093}, 0.0035};
+    const BodySample s = bar.sample_body({edge}, edge.centre, both);
+    const double expected = brute(edge, both, expected_cells);
+    CHECK(expected_cells > 5);
+    CHECK(s.cells == expected_cells);
+    check_vec(s.velocity, {0, 0, expected});
+  }
+  SECTION("across the gap: the cubes of both boxes, a closed valve's as still air") {
+    const Sphere across{{-0.0004, 0.0301, 0.0091}, 0.0065};
+    for (const auto& open : {both, first_only}) {
+      const BodySample s = bar.sample_body({across}, across.centre, open);
+      const double expected = brute(across, open, expected_cells);
+      CHECK(expected_cells > 10);
+      CHECK(s.in_field);
+      CHECK(s.cells == expected_cells);
+      check_vec(s.velocity, {0, 0, expected});
+    }
+    // With valve 1 closed its cubes pull the mean down: the closed half is not ignored.
+    CHECK(bar.sample_body({across}, across.centre, first_only).velocity[2] <
+          bar.sample_body({across}, across.centre, both).velocity[2]);
+  }
+  SECTION("moved across valve 0's edge in 0.1 mm steps: every sample finite, never above the field's largest") {
+    for (int step = 0; step <= 100; ++step) {
+      const Sphere moving{{0.0, 0.020 + 1e-4 * step, 0.0101}, 0.003};
+      const BodySample s = bar.sample_body({moving}, moving.centre, both);
+      const double expected = brute(moving, both, expected_cells);
+      for (double u : s.velocity) CHECK(std::isfinite(u));
+      CHECK(s.velocity[2] >= 0.0);
+      CHECK(s.velocity[2] <= 10.0);
+      CHECK(s.cells == expected_cells);
+      if (expected_cells > 0) CHECK(s.velocity[2] == Approx(expected).margin(1e-12));
+    }
+  }
+}
