@@ -53,6 +53,16 @@ std::string error_of(const std::string& text) {
   return "no error";
 }
 
+// A 20 x 20 x 20 mm box of 2 mm cubes in which every cube blows us = k + 1 (k: its layer along
+// the jet), so that each cube's share is visible in a mean.
+JetField layered_field() {
+  std::string text = "format sorter-jet-field 1\nspacing 0.002\norigin -0.01 -0.01 0.0\nsize 10 10 10\ncells 1000\n";
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i) text += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + " 0 0 " + std::to_string(k + 1) + "\n";
+  return JetField::parse(text, "layered.jet");
+}
+
 }  // namespace
 
 TEST_CASE("A valid field: header and cube velocities, unlisted cubes are still air", "[jetfield]") {
@@ -201,12 +211,8 @@ TEST_CASE("Placement errors", "[jetfield]") {
 }
 
 TEST_CASE("A body sees the mean over the cubes whose centres lie inside its spheres", "[jetfield]") {
-  // Uniform field in valve 0 only makes the count visible: every cube of valve 0 blows (0,0,us=k+1).
-  std::string text = "format sorter-jet-field 1\nspacing 0.002\norigin -0.01 -0.01 0.0\nsize 10 10 10\ncells 1000\n";
-  for (int k = 0; k < 10; ++k)
-    for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i) text += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + " 0 0 " + std::to_string(k + 1) + "\n";
-  JetField field = JetField::parse(text, "uniform.jet");
+  // One valve: every cube of valve 0 blows (0, 0, us = k + 1).
+  JetField field = layered_field();
   JetBar bar(field.geometry(), {{0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 0.02, 1, Overlap::sum});
   bar.set_field(std::move(field));
   const std::vector<unsigned char> open{1};
@@ -270,13 +276,8 @@ TEST_CASE("A body sees the mean over the cubes whose centres lie inside its sphe
 
 TEST_CASE("A body at a box's edge, in the gap between two valves' boxes and across it", "[jetfield][stability]") {
   // Two valves 30 mm apart along +y, boxes 20 mm wide (valve 0: y in [0.005, 0.025), valve 1:
-  // [0.035, 0.055)), so a 10 mm gap of no field lies between them. Every cube blows us = k + 1
-  // (its layer along the jet), which makes each cube's share visible in the mean.
-  std::string text = "format sorter-jet-field 1\nspacing 0.002\norigin -0.01 -0.01 0.0\nsize 10 10 10\ncells 1000\n";
-  for (int k = 0; k < 10; ++k)
-    for (int j = 0; j < 10; ++j)
-      for (int i = 0; i < 10; ++i) text += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + " 0 0 " + std::to_string(k + 1) + "\n";
-  JetField field = JetField::parse(text, "uniform.jet");
+  // [0.035, 0.055)), so a 10 mm gap of no field lies between them; every cube blows us = k + 1.
+  JetField field = layered_field();
   JetBar bar(field.geometry(), {{0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}, 0.03, 2, Overlap::sum});
   bar.set_field(std::move(field));
 
