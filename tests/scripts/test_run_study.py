@@ -247,6 +247,26 @@ class RunStudy(unittest.TestCase):
             self.assertEqual(r.stdout.count("| base-fork | 1 | finished | 9.0 | 8.0 |"), 1)
             self.assertNotIn("valve-2.5ms-fork", r.stdout)
 
+    def test_summary_sums_the_cpu_time_by_stage(self):
+        with tempfile.TemporaryDirectory() as results:
+            records = {("demo-fork", 1): (36.0, []), ("demo", 1): (100.0, [30.0, 70.0]),  # resumed twice
+                       ("demo-tracking", 1): (12.0, []), ("demo-tracking", 2): (6.0, []),
+                       ("demo", 2): (50.0, None)}  # killed: not counted
+            for (run_name, seed), (cpu, parts) in records.items():
+                os.makedirs(os.path.join(results, run_name, str(seed)))
+                record = {"status": "finished" if parts is not None else "running", "wall_time_s": 1.0,
+                          "cpu_time_s": cpu, "returncode": 0}
+                if parts:
+                    record["parts"] = [{"status": "killed", "cpu_time_s": c} for c in parts]
+                with open(os.path.join(results, run_name, str(seed), "run.json"), "w") as f:
+                    json.dump(record, f)
+            r = run("demo", "--seeds", "2", "--models", "tracking", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("| fork | 1 | 0.01 | 36 |", r.stdout)
+            self.assertIn("| ground truth | 1 | 0.06 | 200 |", r.stdout)       # 100 + 30 + 70 s
+            self.assertIn("| sorting: tracking | 2 | 0.01 | 9 |", r.stdout)
+            self.assertIn("| all | 4 | 0.07 | |", r.stdout)                    # 254 s
+
     def test_summary_names_a_cropped_ground_truth_and_its_recording(self):
         with tempfile.TemporaryDirectory() as results:
             crop = os.path.join(results, "rate-100", "1")
