@@ -3,12 +3,15 @@
 two builds, two settings): per model the caught red and blue bodies ejected in each, pooled over
 the seeds, with 95 % Wilson intervals and Fisher's exact test of the two shares; per seed the
 bodies whose belt stage the two runs share (their belt-end crossings agree) and whether those
-ended in the same compartment; the CPU time of each run."""
+ended in the same compartment, and whether the bodies after the divergence left the belt alike
+(Kolmogorov-Smirnov); the CPU time of each run."""
 import json
 import os
 from dataclasses import dataclass
 
-from scipy.stats import fisher_exact
+import numpy as np
+
+from scipy.stats import fisher_exact, ks_2samp
 
 from .scoring import first_crossings, sorting_quality, wilson_interval
 from .tables import InputError, read_table
@@ -24,6 +27,10 @@ class SeedComparison:
     same_compartment: int  # of those, the bodies caught in the same compartment by both
     last_shared: float    # the latest belt-end time among them [s] (nan when none)
     cpu: tuple            # CPU seconds of the two runs (None where the record has none)
+    # The bodies after the divergence (not shared), at the belt end: Kolmogorov-Smirnov p of the
+    # two runs' height, vx and vz there, and the second run's mean vx less the first's [m/s].
+    after_divergence_p: tuple
+    after_divergence_dvx: float
 
 
 @dataclass(frozen=True)
@@ -48,7 +55,7 @@ def run_record(run_dir):
 
 
 def outcomes(run_dir):
-    """(belt-end crossings {id: (t, y, z)}, compartments {id: compartment}) of one sorting run,
+    """(belt-end crossings {id: (t, y, z, vx, vz)}, compartments {id: compartment}) of one sorting run,
     both keyed by the bodies' ids in the belt stage: a flight stage's own ids are mapped back
     through its release.csv, and its belt-end crossings are its ground truth's (run.json's
     belt_stage)."""
@@ -65,7 +72,7 @@ def outcomes(run_dir):
     else:
         compartments = {int(r["id"]): r["compartment"] for r in separation}
         crossings_path = os.path.join(run_dir, "crossings.csv")
-    belt_end = {body: (c.t, c.y, c.z) for body, c in first_crossings(crossings_path, 0.0).items()}
+    belt_end = {body: (c.t, c.y, c.z, c.vx, c.vz) for body, c in first_crossings(crossings_path, 0.0).items()}
     return belt_end, compartments
 
 
@@ -77,10 +84,16 @@ def finished(run_dir):
 def compare_seed(seed, dirs):
     (ends_a, comp_a), (ends_b, comp_b) = outcomes(dirs[0]), outcomes(dirs[1])
     shared = [body for body, c in ends_a.items() if body in ends_b and body in comp_a and body in comp_b
-              and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c, ends_b[body]))]
+              and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c[:3], ends_b[body][:3]))]
     cpu = tuple((run_record(d) or {}).get("cpu_time_s") for d in dirs)
+    after = [np.array([c for body, c in ends.items() if body not in shared]).reshape(-1, 5) for ends in (ends_a, ends_b)]
+    if min(len(a) for a in after) >= 2:
+        p = tuple(ks_2samp(after[0][:, k], after[1][:, k]).pvalue for k in (2, 3, 4))
+        dvx = float(after[1][:, 3].mean() - after[0][:, 3].mean())
+    else:
+        p, dvx = (float("nan"),) * 3, float("nan")
     return SeedComparison(seed, len(shared), sum(comp_a[b] == comp_b[b] for b in shared),
-                          max((ends_a[b][0] for b in shared), default=float("nan")), cpu)
+                          max((ends_a[b][0] for b in shared), default=float("nan")), cpu, p, dvx)
 
 
 def compare(results, case, models, seeds, reject_color=1):
@@ -120,12 +133,15 @@ def report(comparisons, results, labels, case):
         lines.append(f"| {c.model} | {', '.join(map(str, c.seeds))} | {share(ra, na)} | {share(rb, nb)} | {c.p_red:.2f} | "
                      f"{share(ba, nba)} | {share(bb, nbb)} | {c.p_blue:.2f} |")
     lines += ["", f"| model | seed | bodies sharing the belt stage | of those, same compartment | last shared belt-end time [s] | "
-              f"CPU {a} / {b} [s] |", "| --- | --- | --- | --- | --- | --- |"]
+              f"after it, KS p of z, vx, vz at the belt end | mean vx {b} - {a} [mm/s] | CPU {a} / {b} [s] |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in comparisons:
         for s in c.per_seed:
             ratio = f" = {s.cpu[0] / s.cpu[1]:.3f}" if all(s.cpu) else ""
             cpu = " / ".join("-" if v is None else f"{v:.0f}" for v in s.cpu) + ratio
-            lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {cpu} |")
+            ks = ", ".join(f"{p:.2f}" for p in s.after_divergence_p)
+            lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {ks} | "
+                         f"{s.after_divergence_dvx * 1e3:+.1f} | {cpu} |")
     if not comparisons:
         lines.append("\nNo model has finished runs of this case in both folders.")
     return "\n".join(lines) + "\n"

@@ -589,7 +589,31 @@ class Compare(unittest.TestCase):
         with open(os.path.join(self.tmp.name, "compare.md")) as f:
             text = f.read()
         self.assertIn("| idealcv | 1 | 4 of 4, 100.0 % (51.0 .. 100.0) | 1 of 4, 25.0 % (4.6 .. 69.9) | 0.14 |", text)
-        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | 10 / 200 = 0.050 |", text)
+        # After the divergence the whole run has one body at the belt end (3; 4 never crossed it):
+        # too few to compare distributions.
+        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | nan, nan, nan | +nan | 10 / 200 = 0.050 |", text)
+
+    def test_the_bodies_after_the_divergence_against_the_exact_two_sample_test(self):
+        # Two whole runs of three bodies that share nothing (other belt-end times): the same
+        # heights and vz, vx 1 m/s higher in the second. Kolmogorov-Smirnov, exact for 3 against 3:
+        # identical samples p = 1; fully separated ones 2 of the C(6, 3) = 20 orderings, p = 0.1.
+        results = [os.path.join(self.tmp.name, r) for r in ("c", "d")]
+        for k, top in enumerate(results):
+            run_dir = os.path.join(top, "base-linescan", "1")
+            os.makedirs(run_dir)
+            write(run_dir, "crossings.csv", CROSSING_HEADER + "".join(
+                f"{b},1,1,1,x,0,+1,{3.0 + 0.1 * b + 0.01 * k!r},0,0.01,0.002,{1.0 + 0.1 * b + k!r},0,-0.1\n"
+                for b in (1, 2, 3)))
+            write(run_dir, "separation.csv", "id,color,compartment\n1,1,reject\n2,1,reject\n3,1,accept\n")
+            write(run_dir, "run.json", json.dumps(dict(status="finished", cpu_time_s=1.0)))
+        (c,) = compare.compare(results, "base", ["linescan"], [1])
+        (s,) = c.per_seed
+        self.assertEqual(s.shared, 0)
+        z, vx, vz = s.after_divergence_p
+        self.assertAlmostEqual(z, 1.0, places=12)
+        self.assertAlmostEqual(vx, 0.1, places=12)
+        self.assertAlmostEqual(vz, 1.0, places=12)
+        self.assertAlmostEqual(s.after_divergence_dvx, 1.0, places=12)
 
     def test_a_flight_stage_without_its_release_map_is_refused(self):
         os.remove(os.path.join(self.results[0], "base-idealcv", "1", "release.csv"))
