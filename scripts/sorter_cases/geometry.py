@@ -31,6 +31,9 @@ MAX_EDGE = 0.12
 @dataclass
 class Layout:
     belt_length: float = 0.30
+    # The separation stage is placed from preliminary runs at BELT_SPEED (placement.csv): another
+    # speed is for scenes without it (the extreme scenes of docs/stability.md).
+    belt_speed: float = BELT_SPEED
     belt_overlap: float = 0.03        # belt runs on under the slide's lower edge
     side_wall_height: float = 0.03
     slide_angle_deg: float = 45.0
@@ -56,6 +59,11 @@ class Layout:
     def check(self):
         if not 0.3 - 1e-9 <= self.belt_length <= 0.6 + 1e-9:
             raise ValueError(f"belt length {self.belt_length} m outside the sorter's range 0.3 to 0.6 m")
+        if not 0.0 <= self.belt_speed <= 10.0:  # also refuses nan
+            raise ValueError(f"belt speed {self.belt_speed} m/s outside 0 to 10 m/s")
+        if self.splitter_x is not None and self.belt_speed != BELT_SPEED:
+            raise ValueError(f"the separation stage is placed for a belt at {BELT_SPEED} m/s, not {self.belt_speed} m/s "
+                             "(leave it out: --no-separation)")
         if self.container_width > BELT_WIDTH - 0.005:
             raise ValueError("container wider than the feeder trough")
         if self.container_offset + self.container_length > self.feeder_length - 0.01:
@@ -102,7 +110,7 @@ class Layout:
         """Numbers the input script needs, as LIGGGHTS variables."""
         x0, x1, y0, y1, z0, z1 = self.container_box
         d = self.domain
-        v = dict(belt_length=self.belt_length, belt_speed=BELT_SPEED,
+        v = dict(belt_length=self.belt_length, belt_speed=self.belt_speed,
                  feeder_z=self.feeder_z, feeder_x0=self.feeder_x0, feeder_x1=self.feeder_x1,
                  slide_top_x=self.slide_top[0], slide_top_z=self.slide_top[1],
                  container_x0=x0, container_x1=x1, container_y0=y0, container_y1=y1,
