@@ -45,5 +45,17 @@ class WithTables(unittest.TestCase):
         self.assertIn("### Second\n\nold second\n| a | b |\n\n### Third\n\nt\n", inside)
 
 
+class ThermoRows(unittest.TestCase):
+    def test_rows_of_every_table_with_non_finite_values_kept(self):
+        log = ("LIGGGHTS (Version ...)\n    Step    Time   Atoms\n       0       0      10\n     100  0.001      10\n"
+               "Loop time of 0.5 on 1 procs\nWARNING: something\n    Step    Time   Atoms\n     200  0.002     -nan\n"
+               "     300  0.003     inf\nin.flight: finished at t = 0.003 s\n     400  0.004      10\n")
+        rows = run_stability.thermo_rows(log)
+        self.assertEqual([row[0] for row in rows], [0.0, 100.0, 200.0, 300.0])  # not the line after the end
+        self.assertEqual(rows[1], [100.0, 0.001, 10.0])
+        self.assertTrue(all(v != v for v in rows[2][2:]))  # nan
+        self.assertEqual(rows[3][2], float("inf"))
+
+
 if __name__ == "__main__":
     unittest.main()
