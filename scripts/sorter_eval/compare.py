@@ -26,7 +26,7 @@ class SeedComparison:
     shared: int           # bodies whose belt-end crossing agrees in both runs
     same_compartment: int  # of those, the bodies caught in the same compartment by both
     last_shared: float    # the latest belt-end time among them [s] (nan when none)
-    cpu: tuple            # CPU seconds of the two runs (None where the record has none)
+    cpu: tuple            # run_cpu of the two runs: (CPU seconds or None, complete)
     # The bodies after the divergence (not shared), at the belt end: Kolmogorov-Smirnov p of the
     # two runs' height, vx and vz there, and the second run's mean vx less the first's [m/s].
     after_divergence_p: tuple
@@ -76,6 +76,17 @@ def outcomes(run_dir):
     return belt_end, compartments
 
 
+def run_cpu(run_dir):
+    """(CPU seconds, complete) of a run, the parts before a resume included; a part killed
+    before it could record its CPU time makes the sum a lower bound (complete False). (None,
+    False) when the record has none."""
+    record = run_record(run_dir) or {}
+    if record.get("cpu_time_s") is None:
+        return None, False
+    parts = [part.get("cpu_time_s") for part in record.get("parts", [])]
+    return record["cpu_time_s"] + sum(p for p in parts if p is not None), all(p is not None for p in parts)
+
+
 def finished(run_dir):
     record = run_record(run_dir)
     return record is not None and record.get("status") == "finished"
@@ -85,7 +96,7 @@ def compare_seed(seed, dirs):
     (ends_a, comp_a), (ends_b, comp_b) = outcomes(dirs[0]), outcomes(dirs[1])
     shared = [body for body, c in ends_a.items() if body in ends_b and body in comp_a and body in comp_b
               and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c[:3], ends_b[body][:3]))]
-    cpu = tuple((run_record(d) or {}).get("cpu_time_s") for d in dirs)
+    cpu = tuple(run_cpu(d) for d in dirs)
     after = [np.array([c for body, c in ends.items() if body not in shared]).reshape(-1, 5) for ends in (ends_a, ends_b)]
     if min(len(a) for a in after) >= 2:
         p = tuple(ks_2samp(after[0][:, k], after[1][:, k]).pvalue for k in (2, 3, 4))
@@ -137,8 +148,10 @@ def report(comparisons, results, labels, case):
               "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in comparisons:
         for s in c.per_seed:
-            ratio = f" = {s.cpu[0] / s.cpu[1]:.3f}" if all(s.cpu) else ""
-            cpu = " / ".join("-" if v is None else f"{v:.0f}" for v in s.cpu) + ratio
+            (cpu_a, whole_a), (cpu_b, whole_b) = s.cpu
+            ratio = f" = {cpu_a / cpu_b:.3f}" if cpu_a and cpu_b and whole_a and whole_b else ""
+            cpu = " / ".join("-" if v is None else (f"{v:.0f}" if whole else f">= {v:.0f}")
+                             for v, whole in s.cpu) + ratio
             ks = ", ".join(f"{p:.2f}" for p in s.after_divergence_p)
             lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {ks} | "
                          f"{s.after_divergence_dvx * 1e3:+.1f} | {cpu} |")

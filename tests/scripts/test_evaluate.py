@@ -579,7 +579,7 @@ class Compare(unittest.TestCase):
         self.assertAlmostEqual(c.p_blue, 1.0, places=12)
         (s,) = c.per_seed
         # Bodies 1, 2 and 5 share the belt stage; only body 5 ended in the same compartment.
-        self.assertEqual((s.seed, s.shared, s.same_compartment, s.cpu), (1, 3, 1, (10.0, 200.0)))
+        self.assertEqual((s.seed, s.shared, s.same_compartment, s.cpu), (1, 3, 1, ((10.0, True), (200.0, True))))
         self.assertAlmostEqual(s.last_shared, self.last_shared, places=12)
 
     def test_command_line(self):
@@ -614,6 +614,17 @@ class Compare(unittest.TestCase):
         self.assertAlmostEqual(vx, 0.1, places=12)
         self.assertAlmostEqual(vz, 1.0, places=12)
         self.assertAlmostEqual(s.after_divergence_dvx, 1.0, places=12)
+
+    def test_a_resumed_run_counts_its_parts_and_a_killed_part_makes_a_lower_bound(self):
+        whole = os.path.join(self.results[1], "base-idealcv", "1", "run.json")
+        write(os.path.dirname(whole), "run.json", json.dumps(dict(
+            status="finished", cpu_time_s=200.0, parts=[dict(status="interrupted", cpu_time_s=50.0)])))
+        self.assertEqual(compare.run_cpu(os.path.dirname(whole)), (250.0, True))
+        write(os.path.dirname(whole), "run.json", json.dumps(dict(
+            status="finished", cpu_time_s=200.0, parts=[dict(status="killed", cpu_time_s=None)])))
+        self.assertEqual(compare.run_cpu(os.path.dirname(whole)), (200.0, False))
+        text = compare.report(compare.compare(self.results, "base", ["idealcv"], [1]), self.results, ("a", "b"), "base")
+        self.assertIn("| 10 / >= 200 |", text)  # no ratio of a lower bound
 
     def test_a_flight_stage_without_its_release_map_is_refused(self):
         os.remove(os.path.join(self.results[0], "base-idealcv", "1", "release.csv"))
