@@ -28,9 +28,12 @@ class SeedComparison:
     last_shared: float    # the latest belt-end time among them [s] (nan when none)
     cpu: tuple            # run_cpu of the two runs: (CPU seconds or None, complete)
     # The bodies after the divergence (not shared), at the belt end: Kolmogorov-Smirnov p of the
-    # two runs' height, vx and vz there, and the second run's mean vx less the first's [m/s].
+    # two runs' height, vx and vz there, and the second run's mean and median vx less the
+    # first's [m/s].
     after_divergence_p: tuple
     after_divergence_dvx: float
+    after_divergence_median_dvx: float
+    backward: tuple       # crossings of the belt end upstream (x = 0, -x) in each run's belt stage
 
 
 @dataclass(frozen=True)
@@ -55,7 +58,8 @@ def run_record(run_dir):
 
 
 def outcomes(run_dir):
-    """(belt-end crossings {id: (t, y, z, vx, vz)}, compartments {id: compartment}) of one sorting run,
+    """(belt-end crossings {id: (t, y, z, vx, vz)}, compartments {id: compartment}, the number of
+    upstream crossings of the belt end) of one sorting run,
     both keyed by the bodies' ids in the belt stage: a flight stage's own ids are mapped back
     through its release.csv, and its belt-end crossings are its ground truth's (run.json's
     belt_stage)."""
@@ -73,7 +77,9 @@ def outcomes(run_dir):
         compartments = {int(r["id"]): r["compartment"] for r in separation}
         crossings_path = os.path.join(run_dir, "crossings.csv")
     belt_end = {body: (c.t, c.y, c.z, c.vx, c.vz) for body, c in first_crossings(crossings_path, 0.0).items()}
-    return belt_end, compartments
+    backward = sum(1 for r in read_table(crossings_path, ("dim", "plane", "direction"), numeric=("plane", "direction"))
+                   if r["dim"] == "x" and r["plane"] == 0.0 and r["direction"] < 0)
+    return belt_end, compartments, backward
 
 
 def run_cpu(run_dir):
@@ -93,7 +99,7 @@ def finished(run_dir):
 
 
 def compare_seed(seed, dirs):
-    (ends_a, comp_a), (ends_b, comp_b) = outcomes(dirs[0]), outcomes(dirs[1])
+    (ends_a, comp_a, back_a), (ends_b, comp_b, back_b) = outcomes(dirs[0]), outcomes(dirs[1])
     shared = [body for body, c in ends_a.items() if body in ends_b and body in comp_a and body in comp_b
               and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c[:3], ends_b[body][:3]))]
     cpu = tuple(run_cpu(d) for d in dirs)
@@ -101,10 +107,12 @@ def compare_seed(seed, dirs):
     if min(len(a) for a in after) >= 2:
         p = tuple(ks_2samp(after[0][:, k], after[1][:, k]).pvalue for k in (2, 3, 4))
         dvx = float(after[1][:, 3].mean() - after[0][:, 3].mean())
+        median_dvx = float(np.median(after[1][:, 3]) - np.median(after[0][:, 3]))
     else:
-        p, dvx = (float("nan"),) * 3, float("nan")
+        p, dvx, median_dvx = (float("nan"),) * 3, float("nan"), float("nan")
     return SeedComparison(seed, len(shared), sum(comp_a[b] == comp_b[b] for b in shared),
-                          max((ends_a[b][0] for b in shared), default=float("nan")), cpu, p, dvx)
+                          max((ends_a[b][0] for b in shared), default=float("nan")), cpu, p, dvx, median_dvx,
+                          (back_a, back_b))
 
 
 def compare(results, case, models, seeds, reject_color=1):
@@ -144,8 +152,9 @@ def report(comparisons, results, labels, case):
         lines.append(f"| {c.model} | {', '.join(map(str, c.seeds))} | {share(ra, na)} | {share(rb, nb)} | {c.p_red:.2f} | "
                      f"{share(ba, nba)} | {share(bb, nbb)} | {c.p_blue:.2f} |")
     lines += ["", f"| model | seed | bodies sharing the belt stage | of those, same compartment | last shared belt-end time [s] | "
-              f"after it, KS p of z, vx, vz at the belt end | mean vx {b} - {a} [mm/s] | CPU {a} / {b} [s] |",
-              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+              f"after it, KS p of z, vx, vz at the belt end | mean, median vx {b} - {a} [mm/s] | "
+              f"upstream belt-end crossings {a} / {b} | CPU {a} / {b} [s] |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in comparisons:
         for s in c.per_seed:
             (cpu_a, whole_a), (cpu_b, whole_b) = s.cpu
@@ -154,7 +163,8 @@ def report(comparisons, results, labels, case):
                              for v, whole in s.cpu) + ratio
             ks = ", ".join(f"{p:.2f}" for p in s.after_divergence_p)
             lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {ks} | "
-                         f"{s.after_divergence_dvx * 1e3:+.1f} | {cpu} |")
+                         f"{s.after_divergence_dvx * 1e3:+.1f}, {s.after_divergence_median_dvx * 1e3:+.1f} | "
+                         f"{s.backward[0]} / {s.backward[1]} | {cpu} |")
     if not comparisons:
         lines.append("\nNo model has finished runs of this case in both folders.")
     return "\n".join(lines) + "\n"

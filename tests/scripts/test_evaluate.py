@@ -553,7 +553,8 @@ class Compare(unittest.TestCase):
         write(truth, "crossings.csv", CROSSING_HEADER + "".join(belt_end_row(b, c, times[b], 0.01 * b)
                                                                 for b, c in self.colors.items()))
         write(whole, "crossings.csv", CROSSING_HEADER + "".join(
-            belt_end_row(b, c, times[b] + (1e-3 if b == 3 else 0.0), 0.01 * b) for b, c in self.colors.items() if b != 4))
+            belt_end_row(b, c, times[b] + (1e-3 if b == 3 else 0.0), 0.01 * b) for b, c in self.colors.items() if b != 4)
+            + "2,1,1,0,x,0,-1,3.9,0,0.02,0.002,-0.5,0,0\n")  # body 2 blown back over the belt end
         # The flight stage released the bodies in another order: its id 10 + k is the ground truth's 5 - k.
         write(flight, "release.csv", "id,source_id,step,t\n" + "".join(f"{10 + k},{5 - k},0,0\n" for k in range(5)))
         write(flight, "separation.csv", "id,color,compartment\n" + "".join(
@@ -591,7 +592,7 @@ class Compare(unittest.TestCase):
         self.assertIn("| idealcv | 1 | 4 of 4, 100.0 % (51.0 .. 100.0) | 1 of 4, 25.0 % (4.6 .. 69.9) | 0.14 |", text)
         # After the divergence the whole run has one body at the belt end (3; 4 never crossed it):
         # too few to compare distributions.
-        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | nan, nan, nan | +nan | 10 / 200 = 0.050 |", text)
+        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | nan, nan, nan | +nan, +nan | 0 / 1 | 10 / 200 = 0.050 |", text)
 
     def test_the_bodies_after_the_divergence_against_the_exact_two_sample_test(self):
         # Two whole runs of three bodies that share nothing (other belt-end times): the same
@@ -614,6 +615,7 @@ class Compare(unittest.TestCase):
         self.assertAlmostEqual(vx, 0.1, places=12)
         self.assertAlmostEqual(vz, 1.0, places=12)
         self.assertAlmostEqual(s.after_divergence_dvx, 1.0, places=12)
+        self.assertAlmostEqual(s.after_divergence_median_dvx, 1.0, places=12)
 
     def test_a_resumed_run_counts_its_parts_and_a_killed_part_makes_a_lower_bound(self):
         whole = os.path.join(self.results[1], "base-idealcv", "1", "run.json")
@@ -624,7 +626,7 @@ class Compare(unittest.TestCase):
             status="finished", cpu_time_s=200.0, parts=[dict(status="killed", cpu_time_s=None)])))
         self.assertEqual(compare.run_cpu(os.path.dirname(whole)), (200.0, False))
         text = compare.report(compare.compare(self.results, "base", ["idealcv"], [1]), self.results, ("a", "b"), "base")
-        self.assertIn("| 10 / >= 200 |", text)  # no ratio of a lower bound
+        self.assertIn("| 0 / 1 | 10 / >= 200 |", text)  # no ratio of a lower bound
 
     def test_a_flight_stage_without_its_release_map_is_refused(self):
         os.remove(os.path.join(self.results[0], "base-idealcv", "1", "release.csv"))
