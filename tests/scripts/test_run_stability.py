@@ -57,5 +57,14 @@ class ThermoRows(unittest.TestCase):
         self.assertEqual(rows[3][2], float("inf"))
 
 
+class FirstError(unittest.TestCase):
+    def test_the_first_liggghts_error_or_script_error_else_the_exit_status(self):
+        log = "Step Time\nWARNING: not this\nERROR: Fix sorter/nozzlebar: no file (fix_sorter_nozzlebar.cpp:80)\nERROR: later\n"
+        self.assertEqual(run_stability.first_error(log, 1), "ERROR: Fix sorter/nozzlebar: no file (fix_sorter_nozzlebar.cpp:80)")
+        self.assertEqual(run_stability.first_error("run-case: error: --geo belt_speed: not a number\n", 2),
+                         "run-case: error: --geo belt_speed: not a number")
+        self.assertEqual(run_stability.first_error("Step Time\n 0 0\n", -11), "exit -11")
+
+
 if __name__ == "__main__":
     unittest.main()
