@@ -3,6 +3,8 @@
 //   assignment [REPEATS]  dense random n x n costs, ours against scipy's linear_sum_assignment
 //                         on the same matrices in the same run; optimal costs compared
 //   frames [SECONDS [N]]  time per frame against the number of particles in the window (or N), 200 Hz
+//   replay [SECONDS [N]]  the same streams written as recordings and replayed as `sorter-tracker
+//                         replay` does (files read, parsed, tracked, CSVs written): frames per second
 //   memory [HOURS]        resident memory over a long replay-like run (parse, track, write)
 //   coincident [N]        N detections at one point against N spread over the window, frame by
 //                         frame side by side in one run (docs/tracker.md, "Numerical stability")
@@ -43,6 +45,13 @@ double seconds_since(Clock::time_point start) {
 double thread_cpu_seconds() {
   timespec now{};
   ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// CPU time of the process (run_replay is single-threaded, as the tracker is).
+double process_cpu_seconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
@@ -205,6 +214,54 @@ int run_frames(double seconds, const std::vector<int>& counts) {
                 percentile(cpu_times, 1.0) * 1e3, percentile(parse_times, 0.5) * 1e3, predictions, largest_cluster);
     std::fflush(stdout);
   }
+  return 0;
+}
+
+// The streams of run_frames written as recordings (one frame file each, as sorter/camera
+// writes them), then replayed through run_replay: what `sorter-tracker replay` costs per frame,
+// reading (from the page cache: the files were just written), parsing and CSVs included.
+int run_replay_frames(double seconds, const std::vector<int>& counts) {
+  const double frame_rate = 200.0;
+  const fs::path scratch = fs::temp_directory_path() / fs::unique_path("sorter-bench-replay-%%%%-%%%%");
+  std::printf("# sorter-tracker replay of a recorded steady stream, 200 Hz, %.1f s; CPU of run_replay\n", seconds);
+  std::printf("%5s %9s %7s | %9s %12s %12s | %9s %12s\n", "model", "in_window", "frames", "cpu_s", "frames/cpu_s",
+              "cpu_ms/frame", "wall_s", "frames/wall_s");
+  const MotionModelKind models[] = {MotionModelKind::constant_velocity, MotionModelKind::interacting_multiple_model};
+  for (const int n : counts) {
+    const fs::path recording = scratch / ("frames-" + std::to_string(n));
+    fs::create_directories(recording);
+    SteadyStream stream(n, 42);
+    const long frames = static_cast<long>(seconds * frame_rate);
+    long detections = 0;
+    for (long k = 0; k < frames; ++k) {
+      const sorter::exchange::Frame frame = stream.next(k, static_cast<double>(k) / frame_rate);
+      detections += static_cast<long>(frame.detections.size());
+      std::ofstream out((recording / sorter::exchange::frame_file_name(k)).string(), std::ios::binary);
+      out << sorter::exchange::format_frame(frame);
+      if (!out) throw std::runtime_error("cannot write the recording in " + recording.string());
+    }
+    for (const MotionModelKind kind : models) {
+      DaemonOptions options;
+      options.mode = Mode::replay;
+      options.directory = recording.string();
+      options.tracker = bench_scene();
+      options.tracker.motion.kind = kind;
+      options.predictions_path = (scratch / "predictions.csv").string();
+      options.commands_path = (scratch / "commands.csv").string();
+      const double cpu_start = process_cpu_seconds();
+      const auto start = Clock::now();
+      const RunSummary summary = run_replay(options);
+      const double cpu = process_cpu_seconds() - cpu_start;
+      const double wall = seconds_since(start);
+      std::printf("%5s %9.0f %7ld | %9.3f %12.0f %12.4f | %9.3f %12.0f\n", motion_model_name(kind),
+                  static_cast<double>(detections) / static_cast<double>(frames), summary.frames, cpu,
+                  static_cast<double>(summary.frames) / cpu, 1e3 * cpu / static_cast<double>(summary.frames), wall,
+                  static_cast<double>(summary.frames) / wall);
+      std::fflush(stdout);
+    }
+    fs::remove_all(recording);
+  }
+  fs::remove_all(scratch);
   return 0;
 }
 
@@ -413,6 +470,10 @@ int main(int argc, char** argv) {
       const std::vector<int> counts = argc > 3 ? std::vector<int>{std::stoi(argv[3])} : std::vector<int>{50, 200, 1000, 5000};
       return run_frames(number(5.0), counts);
     }
+    if (what == "replay") {
+      const std::vector<int> counts = argc > 3 ? std::vector<int>{std::stoi(argv[3])} : std::vector<int>{50, 200, 1000, 5000};
+      return run_replay_frames(number(5.0), counts);
+    }
     if (what == "memory") return run_memory(number(1.0));
     if (what == "coincident") return run_coincident(static_cast<int>(number(1000)));
     if (what == "extremes") return run_extremes();
@@ -422,7 +483,8 @@ int main(int argc, char** argv) {
   }
   const bool asked = what == "--help" || what == "-h";
   (asked ? std::cout : std::cerr)
-      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS [N]] | memory [HOURS] | coincident [N] | "
+      << "usage: sorter-bench-tracker assignment [REPEATS] | frames [SECONDS [N]] | replay [SECONDS [N]] | memory [HOURS] | "
+         "coincident [N] | "
          "extremes\n"
          "(docs/benchmarks.md, \"Tracker\", says what each measures)\n";
   return asked ? 0 : 2;
