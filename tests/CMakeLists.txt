@@ -15,7 +15,8 @@ function(sorter_add_catch_test name)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS "${labels}")
+  # --warn NoTests: a name CTest cannot pass back to Catch (a ";" splits it) must fail, not run nothing.
+  catch_discover_tests(${name} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${labels}")
 endfunction()
 
 foreach(area exchange tracker plugin openfoam cases scripts docs fuzz)

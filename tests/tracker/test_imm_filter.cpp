@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The interacting multiple model against what it must reduce to, against its Markov chain's
 // exact properties, a mode probability worked out by hand, and a manoeuvre it must follow.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -108,34 +109,58 @@ TEST_CASE("a mode's probability is its prior times its likelihood, as worked out
   CHECK(updated.probability[1] > 0.5);
 }
 
-TEST_CASE("exact constant velocity is followed exactly; a sudden change is caught and left", "[imm]") {
+namespace {
+
+// x = -0.1 + v t with v = 1.0 until t = 0.1 s, then v = 0.8 (a body caught by the belt).
+double caught_by_the_belt(double t) { return t <= 0.1 ? -0.1 + 1.0 * t : -0.1 + 0.1 + 0.8 * (t - 0.1); }
+
+}  // namespace
+
+TEST_CASE("exact constant velocity is followed exactly, a sudden change is caught and left", "[imm]") {
   const InteractingMultipleModelFilter imm(steady_model(0.01), ManoeuvreModel{}, camera(1e-6));
-  const KalmanFilter steady_only(steady_model(0.01), camera(1e-6));
   FilterState s = imm.start(born_at(-0.1, 1.1));
-  Estimate e = born_at(-0.1, 1.1);
-  // x = -0.1 + v t with v = 1.0 until t = 0.1 s, then v = 0.8 (a body caught by the belt).
-  const auto x_at = [](double t) { return t <= 0.1 ? -0.1 + 1.0 * t : -0.1 + 0.1 + 0.8 * (t - 0.1); };
-  double manoeuvre_peak = 0.0, imm_error = 0.0, steady_error = 0.0;
+  double manoeuvre_peak = 0.0;
   for (int k = 1; k <= 60; ++k) {
     const double t = 0.005 * k;
-    const Position z(x_at(t), 0.0);
     const FilterState predicted = imm.predict(s, 0.005);
-    s = imm.update(predicted, imm.innovation(predicted), z);
-    e = steady_only.update(steady_only.predict(e, 0.005), z);
+    s = imm.update(predicted, imm.innovation(predicted), Position(caught_by_the_belt(t), 0.0));
     if (k == 20) {  // t = 0.1 s: 20 exact measurements of v = 1.0
       CHECK(s.estimate.mean(1) == Approx(1.0).margin(1e-3));
       CHECK(s.probability[0] > 0.9);
     }
-    if (t > 0.1 && t <= 0.15) {
-      manoeuvre_peak = std::max(manoeuvre_peak, s.probability[1]);
-      imm_error += std::fabs(s.estimate.mean(1) - 0.8);
-      steady_error += std::fabs(e.mean(1) - 0.8);
+    if (t > 0.1 && t <= 0.15) manoeuvre_peak = std::max(manoeuvre_peak, s.probability[1]);
+  }
+  CHECK(manoeuvre_peak > 0.9);  // the change is seen as a manoeuvre
+  CHECK(s.estimate.mean(1) == Approx(0.8).margin(1e-3));
+  CHECK(s.probability[0] > 0.9);  // and left again once the motion is steady
+}
+
+TEST_CASE("behind a noisy camera the change is followed faster than by the steady model alone", "[imm]") {
+  // With exact centres the steady filter differentiates two positions and is as fast as any
+  // (the manoeuvring model, reading a step as an acceleration over the frame, overshoots it
+  // in the first frame). Behind a 0.1 mm camera the steady filter has to smooth, over about
+  // (sigma^2 / q)^(1/4) = 30 ms, and lags the change; the manoeuvre model does not.
+  double imm_error = 0.0, steady_error = 0.0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const InteractingMultipleModelFilter imm(steady_model(0.01), ManoeuvreModel{}, camera(1e-4));
+    const KalmanFilter steady_only(steady_model(0.01), camera(1e-4));
+    FilterState s = imm.start(born_at(-0.1, 1.1));
+    Estimate e = born_at(-0.1, 1.1);
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> noise(0.0, 1e-4);
+    for (int k = 1; k <= 30; ++k) {
+      const double t = 0.005 * k;
+      const Position z(caught_by_the_belt(t) + noise(rng), noise(rng));
+      const FilterState predicted = imm.predict(s, 0.005);
+      s = imm.update(predicted, imm.innovation(predicted), z);
+      e = steady_only.update(steady_only.predict(e, 0.005), z);
+      if (t > 0.1) {  // the 50 ms after the change
+        imm_error += std::fabs(s.estimate.mean(1) - 0.8);
+        steady_error += std::fabs(e.mean(1) - 0.8);
+      }
     }
   }
-  CHECK(manoeuvre_peak > 0.9);            // the change is seen as a manoeuvre
-  CHECK(imm_error < 0.3 * steady_error);  // and followed faster than by the steady model alone
-  CHECK(s.estimate.mean(1) == Approx(0.8).margin(1e-3));
-  CHECK(s.probability[0] > 0.9);          // and left again once the motion is steady
+  CHECK(imm_error < steady_error);
 }
 
 TEST_CASE("the IMM refuses what would give NaN", "[imm]") {

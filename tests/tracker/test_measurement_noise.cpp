@@ -47,7 +47,7 @@ TEST_CASE("the estimate finds the camera's noise, missed frames included", "[noi
   }
 }
 
-TEST_CASE("before enough samples the prior holds; exact centres give the floor", "[noise]") {
+TEST_CASE("before enough samples the prior holds, exact centres give the floor", "[noise]") {
   std::mt19937 rng(3);
   MeasurementNoiseParameters p;
   p.prior_sigma = 2e-4;
@@ -117,7 +117,7 @@ TEST_CASE("the estimate is recomputed once enough new samples have come", "[nois
   CHECK(e.sigma() == Approx(1e-3 / std::sqrt(6.0) / 0.6744897501960817));
 }
 
-TEST_CASE("triples the estimate cannot use are skipped; bad parameters refused", "[noise]") {
+TEST_CASE("triples the estimate cannot use are skipped, bad parameters refused", "[noise]") {
   MeasurementNoiseParameters p;
   p.min_samples = 1;
   p.refresh_every = 1;

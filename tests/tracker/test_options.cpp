@@ -32,7 +32,7 @@ DaemonOptions parse(const std::vector<std::string>& arguments, const std::vector
 
 }  // namespace
 
-TEST_CASE("the scene's geometry has no default; the rest are the paper's base case", "[options]") {
+TEST_CASE("the scene's geometry has no default, the rest are the paper's base case", "[options]") {
   CHECK_THROWS_WITH(parse_command_line({"replay", "frames"}),
                     Catch::Contains("the scene's geometry is missing: --bar-x --aim-z --jet-dir-x --jet-dir-z "
                                     "--belt-end-x --release-z --nozzles --y-min --y-max --belt-speed") &&

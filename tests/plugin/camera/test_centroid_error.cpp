@@ -102,14 +102,14 @@ TEST_CASE("A detection's error depends on seed, frame time and body alone", "[ce
   CHECK(a.offset(t, 1234)[1] == Approx(1.0e-3 * unit[1]).epsilon(1e-12));
 }
 
-TEST_CASE("A zero SD gives exact centroids; a negative or non-finite SD is refused", "[centroid_error]") {
+TEST_CASE("A zero SD gives exact centroids, a negative or non-finite SD is refused", "[centroid_error]") {
   CHECK(CentroidError(0.0, 1).offset(3.0, 4) == std::array<double, 2>{0.0, 0.0});
   CHECK_THROWS_AS(CentroidError(-1.0e-4, 1), std::invalid_argument);
   CHECK_THROWS_AS(CentroidError(std::numeric_limits<double>::quiet_NaN(), 1), std::invalid_argument);
   CHECK_THROWS_AS(CentroidError(std::numeric_limits<double>::infinity(), 1), std::invalid_argument);
 }
 
-TEST_CASE("Every draw is finite, the extreme inputs too; a time that is not is refused", "[centroid_error]") {
+TEST_CASE("Every draw is finite, the extreme inputs too, a time that is not is refused", "[centroid_error]") {
   const CentroidError error(1.0, 0);
   for (double time : {0.0, -1.0e-9, 9.0e9}) {
     for (std::int64_t body : {std::int64_t{0}, std::int64_t{1}, std::numeric_limits<std::int64_t>::min()}) {

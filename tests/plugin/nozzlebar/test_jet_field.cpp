@@ -179,7 +179,7 @@ TEST_CASE("Overlapping neighbours: summed, or the larger one", "[jetfield]") {
   check_vec(largest.velocity(p, {0, 1, 1}), {0, 4, 0});
 }
 
-TEST_CASE("Bounds cover every valve's box; other orientations", "[jetfield]") {
+TEST_CASE("Bounds cover every valve's box, other orientations", "[jetfield]") {
   const JetBar bar = make_bar(bar_up());
   const auto& b = bar.bounds();
   check_vec(b[0], {0.073, -0.0915, -0.01});

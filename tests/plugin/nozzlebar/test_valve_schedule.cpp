@@ -13,7 +13,7 @@ using sorter::jet::Opening;
 using sorter::jet::ValveSchedule;
 using Outcome = ValveSchedule::Outcome;
 
-TEST_CASE("A valve is open on [t_open, t_close) and only then", "[schedule]") {
+TEST_CASE("A valve is open from t_open up to t_close and only then", "[schedule]") {
   ValveSchedule s(16);
   CHECK(s.add({5, 0.010, 0.015}, 0.0) == Outcome::scheduled);
   CHECK_FALSE(s.is_open(5, 0.0099999));
@@ -43,7 +43,7 @@ TEST_CASE("Overlapping and touching openings merge, disjoint ones stay apart", "
   CHECK(s.late() == 0);
 }
 
-TEST_CASE("Late openings apply from now; expired ones are dropped and counted", "[schedule]") {
+TEST_CASE("Late openings apply from now, expired ones are dropped and counted", "[schedule]") {
   ValveSchedule s(16);
   CHECK(s.add({1, 0.10, 0.20}, 0.15) == Outcome::late);
   CHECK_FALSE(s.is_open(1, 0.12));
