@@ -4,6 +4,7 @@
 #include <limits>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/kalman_filter.h"
@@ -81,6 +82,44 @@ TEST_CASE("update step by hand", "[kalman]") {
   CHECK(u.covariance(0, 1) == Approx(9.0 / 28.0));
   CHECK(u.covariance(1, 1) == Approx(2.0 - 27.0 / 112.0));
   CHECK(u.covariance(2, 2) == Approx(4.0 / 7.0));
+}
+
+TEST_CASE("prediction and update equal the dense matrix products on a correlated covariance", "[kalman]") {
+  // The filter works by rows and columns; the textbook forms, written out with full matrices,
+  // must give the same on a covariance with every cross term (x with y, as the IMM's mixtures
+  // make them).
+  ConstantVelocityModel motion;
+  motion.acceleration_density_x = 0.7;
+  motion.acceleration_density_y = 0.2;
+  PositionMeasurementModel measurement;
+  measurement.sigma = 0.3;
+  const KalmanFilter filter(motion, measurement);
+  Eigen::Matrix4d root;
+  root << 1.0, 0.2, -0.3, 0.1, 0.0, 0.8, 0.4, -0.2, 0.0, 0.0, 1.2, 0.5, 0.0, 0.0, 0.0, 0.6;
+  Estimate e;
+  e.mean << 0.1, 1.05, -0.02, 0.03;
+  e.covariance = root.transpose() * root;  // symmetric positive definite, no zero entry
+  const double dt = 0.004;
+
+  Eigen::Matrix4d a = Eigen::Matrix4d::Identity();
+  a(0, 1) = a(2, 3) = dt;
+  const Estimate predicted = filter.predict(e, dt);
+  CHECK((predicted.mean - a * e.mean).norm() < 1e-15);
+  const Eigen::Matrix4d dense_p = a * e.covariance * a.transpose() + motion.process_noise(dt);
+  CHECK((predicted.covariance - dense_p).norm() < 1e-14);
+  CHECK(predicted.covariance == predicted.covariance.transpose());
+
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h(0, 0) = h(1, 2) = 1.0;
+  const Eigen::Matrix2d r = Eigen::Matrix2d::Identity() * 0.09;
+  const Position z(0.11, -0.015);
+  const Eigen::Matrix2d s = h * dense_p * h.transpose() + r;
+  const Eigen::Matrix<double, 4, 2> k = dense_p * h.transpose() * s.inverse();
+  const Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity() - k * h;
+  const Estimate updated = filter.update(predicted, z);
+  CHECK((updated.mean - (a * e.mean + k * (z - h * a * e.mean))).norm() < 1e-14);
+  CHECK((updated.covariance - (i_kh * dense_p * i_kh.transpose() + k * r * k.transpose())).norm() < 1e-14);
+  CHECK(updated.covariance == updated.covariance.transpose());
 }
 
 TEST_CASE("the time step comes from the frames and composes exactly", "[kalman]") {
