@@ -10,8 +10,6 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include <boost/filesystem/operations.hpp>
@@ -131,12 +129,32 @@ bool ExchangeDirectory::is_published(const std::string& name) const {
   return path_exists(file(name)) && !path_exists(file(name + ".lock"));
 }
 
+// One open, fstat and read straight into a string of the file's size (no stream buffers: a
+// replay reads thousands of small files); a file that grows meanwhile is read to its end.
 std::string ExchangeDirectory::read_file(const std::string& name) const {
-  std::ifstream in(file(name).string(), std::ios::binary);
-  if (!in) throw ExchangeError(system_error_text("read", file(name)));
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
+  const fs::path path = file(name);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw ExchangeError(system_error_text("read", path));
+  struct stat info {};
+  std::string content(::fstat(fd, &info) == 0 && info.st_size > 0 ? static_cast<std::size_t>(info.st_size) + 1 : 4096,
+                      '\0');
+  std::size_t size = 0;
+  for (;;) {
+    if (size == content.size()) content.resize(2 * content.size());
+    const ssize_t got = ::read(fd, &content[size], content.size() - size);
+    if (got > 0) {
+      size += static_cast<std::size_t>(got);
+    } else if (got == 0) {
+      break;
+    } else if (errno != EINTR) {
+      const std::string error = system_error_text("read", path);
+      ::close(fd);
+      throw ExchangeError(error);
+    }
+  }
+  ::close(fd);
+  content.resize(size);
+  return content;
 }
 
 std::string ExchangeDirectory::held_lock(const std::string& name) const {

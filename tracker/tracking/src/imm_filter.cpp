@@ -18,16 +18,17 @@ ConstantVelocityModel manoeuvring_model(const ManoeuvreModel& m) {
   return model;
 }
 
-// The mean and covariance of a mixture of two Gaussians with weights w (summing to 1).
+// The mean and covariance of a mixture of two Gaussians with weights w (summing to 1). With
+// d = m0 - m1 the spread of the means, sum_i w_i (m_i - m)(m_i - m)^T, is w0 w1 d d^T.
+static_assert(max_motion_modes == 2, "mixture() is written for two models");
 Estimate mixture(const std::array<Estimate, max_motion_modes>& modes, const Eigen::Vector2d& w) {
   Estimate out;
   out.mean = w(0) * modes[0].mean + w(1) * modes[1].mean;
-  out.covariance = Covariance::Zero();
-  for (int i = 0; i < max_motion_modes; ++i) {
-    const State d = modes[static_cast<std::size_t>(i)].mean - out.mean;
-    out.covariance += w(i) * (modes[static_cast<std::size_t>(i)].covariance + d * d.transpose());
+  const State d = modes[0].mean - modes[1].mean;
+  out.covariance = w(0) * modes[0].covariance + w(1) * modes[1].covariance + (w(0) * w(1)) * (d * d.transpose());
+  for (int j = 0; j < 4; ++j) {
+    for (int i = j + 1; i < 4; ++i) out.covariance(i, j) = out.covariance(j, i);  // exactly symmetric
   }
-  out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();
   return out;
 }
 

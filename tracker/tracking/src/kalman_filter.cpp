@@ -15,19 +15,24 @@ namespace {
 constexpr int x_index = 0;
 constexpr int y_index = 2;
 
+// x * 0 is 0 for every finite x and NaN for an infinity or a NaN: one vectorised sum instead of
+// twenty tests with early exits.
+bool all_finite(const Covariance& p) { return (p.array() * 0.0).sum() == 0.0; }
+bool all_finite(const State& x) { return (x.array() * 0.0).sum() == 0.0; }
+
 void require_finite(const Estimate& e, const char* where) {
-  if (!e.mean.allFinite()) throw std::invalid_argument(std::string(where) + ": state is not finite");
-  if (!e.covariance.allFinite()) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
+  if (!all_finite(e.mean)) throw std::invalid_argument(std::string(where) + ": state is not finite");
+  if (!all_finite(e.covariance)) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
+}
+
+// Rounding leaves a computed covariance a few ulps from symmetric; the upper triangle is kept.
+void mirror_upper(Covariance& p) {
+  for (int j = 0; j < 4; ++j) {
+    for (int i = j + 1; i < 4; ++i) p(i, j) = p(j, i);
+  }
 }
 
 }  // namespace
-
-Covariance ConstantVelocityModel::transition(double dt) {
-  Covariance a = Covariance::Identity();
-  a(0, 1) = dt;
-  a(2, 3) = dt;
-  return a;
-}
 
 Covariance ConstantVelocityModel::process_noise(double dt) const {
   const double dt2 = dt * dt / 2.0;
@@ -62,11 +67,18 @@ Estimate KalmanFilter::predict(const Estimate& estimate, double dt) const {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("Kalman prediction needs a finite time step > 0, got " + std::to_string(dt));
   }
-  const Covariance a = ConstantVelocityModel::transition(dt);
-  Estimate out;
-  out.mean = a * estimate.mean;
-  out.covariance = a * estimate.covariance * a.transpose() + motion_.process_noise(dt);
-  out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
+  // The transition of eq. 15 is A = I + dt (e_x e_vx^T + e_y e_vy^T), so A x and A P A^T are
+  // row and column additions: the 4 x 4 products' result at an eighth of the work.
+  Estimate out = estimate;
+  out.mean(x_index) += dt * estimate.mean(x_index + 1);
+  out.mean(y_index) += dt * estimate.mean(y_index + 1);
+  Covariance& p = out.covariance;
+  p.row(x_index) += dt * p.row(x_index + 1);
+  p.row(y_index) += dt * p.row(y_index + 1);
+  p.col(x_index) += dt * p.col(x_index + 1);
+  p.col(y_index) += dt * p.col(y_index + 1);
+  p += motion_.process_noise(dt);
+  mirror_upper(p);
   require_finite(out, "Kalman prediction");
   return out;
 }
@@ -89,7 +101,7 @@ Innovation KalmanFilter::innovation(const Estimate& estimate) const {
 Estimate KalmanFilter::update(const Estimate& estimate, const Innovation& s, const Position& z) const {
   if (!z.allFinite()) throw std::invalid_argument("Kalman update with a non-finite measurement");
   const Covariance& p = estimate.covariance;
-  // P H^T: the x and y columns of P.
+  // P H^T: the x and y columns of P; H P is its transpose (P is symmetric).
   Gain pht;
   pht.col(0) = p.col(x_index);
   pht.col(1) = p.col(y_index);
@@ -97,11 +109,18 @@ Estimate KalmanFilter::update(const Estimate& estimate, const Innovation& s, con
 
   Estimate out;
   out.mean = estimate.mean + k * (z - s.predicted);
-  Covariance i_kh = Covariance::Identity();
-  i_kh.col(x_index) -= k.col(0);
-  i_kh.col(y_index) -= k.col(1);
-  out.covariance = i_kh * p * i_kh.transpose() + k * measurement_.noise() * k.transpose();
-  out.covariance = (0.5 * (out.covariance + out.covariance.transpose())).eval();  // eval: no aliasing
+  // Joseph form, (I - K H) P (I - K H)^T + K R K^T with R = sigma^2 I, in two rank-2 steps:
+  // M = (I - K H) P = P - K (H P), then M (I - K H)^T = M - (M H^T) K^T.
+  Covariance m = p;
+  m.noalias() -= k * pht.transpose();
+  Gain mht;
+  mht.col(0) = m.col(x_index);
+  mht.col(1) = m.col(y_index);
+  const double sigma2 = measurement_.sigma * measurement_.sigma;
+  out.covariance = m;
+  out.covariance.noalias() -= mht * k.transpose();
+  out.covariance.noalias() += (sigma2 * k) * k.transpose();
+  mirror_upper(out.covariance);
   require_finite(out, "Kalman update");
   return out;
 }

@@ -25,8 +25,6 @@ struct ConstantVelocityModel {
   double acceleration_density_x = 0.01;  ///< q_x [m^2/s^3]
   double acceleration_density_y = 0.01;  ///< q_y [m^2/s^3]
 
-  /// The transition matrix A of eq. 15 for the step dt [s].
-  static Covariance transition(double dt);
   Covariance process_noise(double dt) const;
 };
 
@@ -63,7 +61,7 @@ public:
   /// unless sigma is finite and > 0.
   void set_measurement_sigma(double sigma);
 
-  /// x <- A x, P <- A P A^T + Q(dt).
+  /// x <- A x, P <- A P A^T + Q(dt), with A the transition of eq. 15 (x += dt vx, y += dt vy).
   Estimate predict(const Estimate& estimate, double dt) const;
   Innovation innovation(const Estimate& estimate) const;
   /// Update with the Joseph form P <- (I - K H) P (I - K H)^T + K R K^T, which stays
