@@ -45,13 +45,15 @@ bool LineReader::next() {
   ++line_number_;
 
   fields_.clear();
-  std::size_t i = 0;
-  while (i < line_.size()) {
-    while (i < line_.size() && (line_[i] == ' ' || line_[i] == '\t')) ++i;
-    std::size_t j = i;
-    while (j < line_.size() && line_[j] != ' ' && line_[j] != '\t') ++j;
-    if (j > i) fields_.push_back(line_.substr(i, j - i));
-    i = j;
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  const char* p = line_.data();
+  const char* const line_end = p + line_.size();
+  for (;;) {
+    while (p != line_end && blank(*p)) ++p;
+    if (p == line_end) break;
+    const char* const start = p;
+    while (p != line_end && !blank(*p)) ++p;
+    fields_.emplace_back(start, static_cast<std::size_t>(p - start));
   }
   return true;
 }
