@@ -26,9 +26,7 @@ Estimate mixture(const std::array<Estimate, max_motion_modes>& modes, const Eige
   out.mean = w(0) * modes[0].mean + w(1) * modes[1].mean;
   const State d = modes[0].mean - modes[1].mean;
   out.covariance = w(0) * modes[0].covariance + w(1) * modes[1].covariance + (w(0) * w(1)) * (d * d.transpose());
-  for (int j = 0; j < 4; ++j) {
-    for (int i = j + 1; i < 4; ++i) out.covariance(i, j) = out.covariance(j, i);  // exactly symmetric
-  }
+  mirror_upper(out.covariance);
   return out;
 }
 

@@ -25,14 +25,13 @@ void require_finite(const Estimate& e, const char* where) {
   if (!all_finite(e.covariance)) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
 }
 
-// Rounding leaves a computed covariance a few ulps from symmetric; the upper triangle is kept.
+}  // namespace
+
 void mirror_upper(Covariance& p) {
   for (int j = 0; j < 4; ++j) {
     for (int i = j + 1; i < 4; ++i) p(i, j) = p(j, i);
   }
 }
-
-}  // namespace
 
 Covariance ConstantVelocityModel::process_noise(double dt) const {
   const double dt2 = dt * dt / 2.0;

@@ -12,6 +12,10 @@ using Position = Eigen::Matrix<double, 2, 1>;    ///< a measured centre [x, y]
 using Covariance2 = Eigen::Matrix<double, 2, 2>;
 using Gain = Eigen::Matrix<double, 4, 2>;
 
+/// Copies the upper triangle onto the lower: a computed covariance, a few ulps from symmetric
+/// after rounding, made exactly symmetric.
+void mirror_upper(Covariance& p);
+
 /// A Gaussian estimate of one particle's state.
 struct Estimate {
   State mean = State::Zero();
