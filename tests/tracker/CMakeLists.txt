@@ -8,6 +8,7 @@ sorter_add_catch_test(test_tracker_kalman_filter SOURCES test_kalman_filter.cpp 
 sorter_add_catch_test(test_tracker_measurement_noise SOURCES test_measurement_noise.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_motion_filter SOURCES test_motion_filter.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_imm_filter SOURCES test_imm_filter.cpp LIBS sorter::tracking)
+sorter_add_catch_test(test_tracker_relaxation_filter SOURCES test_relaxation_filter.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_assignment SOURCES test_assignment.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_association SOURCES test_association.cpp LIBS sorter::tracking)
 sorter_add_catch_test(test_tracker_coincidence SOURCES test_coincidence.cpp LIBS sorter::tracking)

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The motion-model interface: names, the factory, and constant velocity behind it unchanged.
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/imm_filter.h"
 #include "sorter/tracking/motion_filter.h"
+#include "sorter/tracking/relaxation_filter.h"
 
 using namespace sorter::tracking;
 
@@ -12,14 +15,19 @@ TEST_CASE("motion models by name, and the factory builds the one named", "[motio
   CHECK(motion_model_from_name("imm") == MotionModelKind::interacting_multiple_model);
   CHECK(std::string(motion_model_name(MotionModelKind::constant_velocity)) == "cv");
   CHECK(std::string(motion_model_name(MotionModelKind::interacting_multiple_model)) == "imm");
-  CHECK_THROWS_WITH(motion_model_from_name("CV"), Catch::Contains("expected cv or imm"));
+  CHECK(motion_model_from_name("relaxation") == MotionModelKind::belt_relaxation);
+  CHECK(std::string(motion_model_name(MotionModelKind::belt_relaxation)) == "relaxation");
+  CHECK_THROWS_WITH(motion_model_from_name("CV"), Catch::Contains("expected cv, imm or relaxation"));
   CHECK_THROWS_WITH(motion_model_from_name(""), Catch::Contains("unknown motion model ''"));
 
   MotionFilterParameters p;
   p.kind = MotionModelKind::constant_velocity;
-  CHECK(dynamic_cast<ConstantVelocityFilter*>(make_motion_filter(p).get()) != nullptr);
+  CHECK(dynamic_cast<ConstantVelocityFilter*>(make_motion_filter(p, 1.1).get()) != nullptr);
   p.kind = MotionModelKind::interacting_multiple_model;
-  CHECK(dynamic_cast<InteractingMultipleModelFilter*>(make_motion_filter(p).get()) != nullptr);
+  CHECK(dynamic_cast<InteractingMultipleModelFilter*>(make_motion_filter(p, 1.1).get()) != nullptr);
+  p.kind = MotionModelKind::belt_relaxation;
+  CHECK(dynamic_cast<RelaxationFilter*>(make_motion_filter(p, 1.1).get()) != nullptr);
+  CHECK_THROWS_WITH(make_motion_filter(p, std::nan("")), Catch::Contains("belt speed"));
 }
 
 TEST_CASE("constant velocity behind the interface is the Kalman filter", "[motion]") {

@@ -158,7 +158,11 @@ TEST_CASE("the motion model and the measurement noise", "[options]") {
   CHECK(imm.tracker.motion.manoeuvre.quiet_time == 0.5);
   CHECK(imm.tracker.motion.manoeuvre.manoeuvre_time == 0.01);
   CHECK_THROWS_WITH(parse({"replay", "d", "--motion-model", "ca"}),
-                    Catch::Equals("option --motion-model NAME: expected cv or imm, found 'ca'"));
+                    Catch::Equals("option --motion-model NAME: expected cv, imm or relaxation, found 'ca'"));
+  const DaemonOptions relaxation = parse({"replay", "d", "--motion-model", "relaxation", "--relaxation-time", "0.05"});
+  CHECK(relaxation.tracker.motion.kind == MotionModelKind::belt_relaxation);
+  CHECK(relaxation.tracker.motion.relaxation_time == 0.05);
+  CHECK_THROWS_WITH(parse({"replay", "d", "--relaxation-time", "0"}), Catch::Contains("0 < S <= 1e6"));
   CHECK_THROWS_WITH(parse({"replay", "d", "--measurement-sigma", "nan"}),
                     Catch::Contains("expected 'auto' or a finite number 1e-9 <= M <= 0.01, found 'nan'"));
   CHECK_THROWS_WITH(parse({"replay", "d", "--quiet-time", "0"}), Catch::Contains("0 < S <= 1e6"));
@@ -170,6 +174,7 @@ TEST_CASE("help lists every option with its default", "[options]") {
   for (const char* option : {"--bar-x", "--window-x-max", "--nozzles", "--y-min", "--y-max", "--duration",
                              "--eject-color", "--measurement-sigma", "--accel-density-x", "--accel-density-y",
                              "--motion-model", "--manoeuvre-density", "--quiet-time", "--manoeuvre-time",
+                             "--relaxation-time",
                              "--gate", "--predictions", "--commands", "--timeout"}) {
     CHECK_THAT(help, Catch::Contains(option));
   }
@@ -213,6 +218,7 @@ const std::vector<RangeCase> range_cases = {
     {"--manoeuvre-density", "0", "1e6", "-1e-9", "1.000001e6", {}},
     {"--quiet-time", "1e-9", "1e6", "0", "1.000001e6", {}},
     {"--manoeuvre-time", "1e-9", "1e6", "0", "1.000001e6", {}},
+    {"--relaxation-time", "1e-9", "1e6", "0", "1.000001e6", {}},
     {"--belt-speed", "1e-9", "1000", "0", "1000.001", {}},
     {"--init-speed-sigma-x", "1e-9", "1000", "0", "1000.001", {}},
     {"--init-speed-sigma-y", "1e-9", "1000", "0", "1000.001", {}},

@@ -5,6 +5,7 @@ add_library(sorter_tracking STATIC
   src/measurement_noise.cpp
   src/motion_filter.cpp
   src/imm_filter.cpp
+  src/relaxation_filter.cpp
   src/assignment.cpp
   src/coincidence.cpp
   src/association.cpp

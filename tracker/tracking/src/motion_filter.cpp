@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sorter/tracking/imm_filter.h"
+#include "sorter/tracking/relaxation_filter.h"
 
 namespace sorter::tracking {
 
@@ -36,18 +37,28 @@ FilterState ConstantVelocityFilter::update(const FilterState& predicted, const I
 MotionModelKind motion_model_from_name(const std::string& name) {
   if (name == "cv") return MotionModelKind::constant_velocity;
   if (name == "imm") return MotionModelKind::interacting_multiple_model;
-  throw std::invalid_argument("unknown motion model '" + name + "' (expected cv or imm)");
+  if (name == "relaxation") return MotionModelKind::belt_relaxation;
+  throw std::invalid_argument("unknown motion model '" + name + "' (expected cv, imm or relaxation)");
 }
 
 const char* motion_model_name(MotionModelKind kind) {
-  return kind == MotionModelKind::constant_velocity ? "cv" : "imm";
+  switch (kind) {
+    case MotionModelKind::constant_velocity: return "cv";
+    case MotionModelKind::interacting_multiple_model: return "imm";
+    case MotionModelKind::belt_relaxation: return "relaxation";
+  }
+  return "?";
 }
 
-std::unique_ptr<MotionFilter> make_motion_filter(const MotionFilterParameters& p) {
-  if (p.kind == MotionModelKind::constant_velocity) {
-    return std::make_unique<ConstantVelocityFilter>(p.steady, p.measurement);
+std::unique_ptr<MotionFilter> make_motion_filter(const MotionFilterParameters& p, double belt_speed) {
+  switch (p.kind) {
+    case MotionModelKind::constant_velocity: return std::make_unique<ConstantVelocityFilter>(p.steady, p.measurement);
+    case MotionModelKind::interacting_multiple_model:
+      return std::make_unique<InteractingMultipleModelFilter>(p.steady, p.manoeuvre, p.measurement);
+    case MotionModelKind::belt_relaxation:
+      return std::make_unique<RelaxationFilter>(p.steady, p.relaxation_time, belt_speed, p.measurement);
   }
-  return std::make_unique<InteractingMultipleModelFilter>(p.steady, p.manoeuvre, p.measurement);
+  throw std::invalid_argument("unknown motion model kind");
 }
 
 }  // namespace sorter::tracking

@@ -166,10 +166,12 @@ const std::vector<OptionSpec>& option_table() {
                    try {
                      o.tracker.motion.kind = motion_model_from_name(v);
                    } catch (const std::invalid_argument&) {
-                     throw UsageError("option --motion-model NAME: expected cv or imm, found '" + v + "'");
+                     throw UsageError("option --motion-model NAME: expected cv, imm or relaxation, found '" + v + "'");
                    }
                  },
-                 "cv: constant velocity; imm: constant velocity mixed with a manoeuvring model (docs/tracker.md)"},
+                 "cv: constant velocity; imm: constant velocity mixed with a manoeuvring model; relaxation: the "
+                 "velocity relaxing towards the belt's (--belt-speed) with --relaxation-time, on the belt up to its end "
+                 "(docs/tracker.md)"},
       number_option("--accel-density-x", "Q", [](auto& o) -> auto& { return o.tracker.motion.steady.acceleration_density_x; },
                     Range{0.0, 1e6}, "white-noise acceleration spectral density along x of the steady (cv) model [m^2/s^3]"),
       number_option("--accel-density-y", "Q", [](auto& o) -> auto& { return o.tracker.motion.steady.acceleration_density_y; },
@@ -181,6 +183,8 @@ const std::vector<OptionSpec>& option_table() {
                     Range{0.0, 1e6, true}, "imm: mean time a body moves steadily before a manoeuvre [s]"),
       number_option("--manoeuvre-time", "S", [](auto& o) -> auto& { return o.tracker.motion.manoeuvre.manoeuvre_time; },
                     Range{0.0, 1e6, true}, "imm: mean duration of a manoeuvre [s]"),
+      number_option("--relaxation-time", "S", [](auto& o) -> auto& { return o.tracker.motion.relaxation_time; },
+                    Range{0.0, 1e6, true}, "relaxation: time constant of the velocity towards the belt's [s]"),
       number_option("--belt-speed", "V", [](auto& o) -> auto& { return o.tracker.management.belt_speed; },
                     positive_speed, "initial vx of new tracks until confirmed tracks have exited [m/s]"),
       number_option("--init-speed-sigma-x", "V",

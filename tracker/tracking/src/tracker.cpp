@@ -42,7 +42,7 @@ void require_camera_frame(const exchange::Frame& frame, std::optional<double> la
 
 Tracker::Tracker(const TrackerParameters& parameters)
     : parameters_(parameters),
-      filter_(make_motion_filter(parameters.motion)),
+      filter_(make_motion_filter(parameters.motion, parameters.management.belt_speed)),
       association_(parameters.association),
       manager_(parameters.management, *filter_),
       valves_(parameters.valves, parameters.bar),
@@ -94,7 +94,8 @@ const FrameResult& Tracker::process(const exchange::Frame& frame) {
     const State& mean = track.state.estimate.mean;
     const ExitState state{track.last_time, mean(0), mean(2), mean(1), mean(3)};
     const std::optional<BarCrossing> crossing =
-        predict_bar_crossing(state, parameters_.bar, parameters_.flight, parameters_.min_exit_speed);
+        predict_bar_crossing(filter_->ride_to_belt_end(state, parameters_.flight.belt_end_x), parameters_.bar,
+                             parameters_.flight, parameters_.min_exit_speed);
     if (!crossing) {
       ++result_.unpredictable_exits;
       continue;

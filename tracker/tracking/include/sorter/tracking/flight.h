@@ -32,6 +32,12 @@ struct FlightState {
   double t = 0.0, x = 0.0, y = 0.0, z = 0.0, vx = 0.0, vy = 0.0, vz = 0.0;
 };
 
+/// The filtered state at a track's last measurement, or where the track's motion model takes it
+/// to the belt end (MotionFilter::ride_to_belt_end).
+struct ExitState {
+  double t = 0.0, x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;
+};
+
 /// The flight beyond the belt end: constant velocity along x and y (the paper's constant-velocity
 /// model) and free fall in height, x = x0 + vx s, y = y0 + vy s, z = z0 + vz s - g s^2 / 2. Air
 /// drag is left out (docs/separation.md measures what that costs). Returns the state where the

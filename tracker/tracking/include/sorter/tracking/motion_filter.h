@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "sorter/tracking/flight.h"
 #include "sorter/tracking/kalman_filter.h"
 
 namespace sorter::tracking {
@@ -39,6 +40,15 @@ public:
   virtual double measurement_sigma() const = 0;
   /// Replaces the measurement noise of every model (MeasurementNoiseEstimator's estimate).
   virtual void set_measurement_sigma(double sigma) = 0;
+
+  /// The state at the belt end x = belt_end_x of a body that left the window in `state`, as
+  /// this model moves it; the prediction to the jets starts there (Tracker). The default, for
+  /// models that move in straight lines, returns `state` itself: BeltFlight::meet_jets draws
+  /// the straight ride to the belt end.
+  virtual ExitState ride_to_belt_end(const ExitState& state, double belt_end_x) const {
+    static_cast<void>(belt_end_x);
+    return state;
+  }
 };
 
 /// Constant velocity alone: KalmanFilter behind the interface.
@@ -57,9 +67,9 @@ private:
   KalmanFilter filter_;
 };
 
-enum class MotionModelKind { constant_velocity, interacting_multiple_model };
+enum class MotionModelKind { constant_velocity, interacting_multiple_model, belt_relaxation };
 
-/// "cv" or "imm" (the names of --motion-model); throws std::invalid_argument otherwise.
+/// "cv", "imm" or "relaxation" (the names of --motion-model); throws std::invalid_argument otherwise.
 MotionModelKind motion_model_from_name(const std::string& name);
 const char* motion_model_name(MotionModelKind kind);
 
@@ -76,10 +86,12 @@ struct MotionFilterParameters {
   MotionModelKind kind = MotionModelKind::interacting_multiple_model;
   ConstantVelocityModel steady;      ///< constant velocity, the only model of "cv"
   ManoeuvreModel manoeuvre;          ///< the second model of "imm"
+  double relaxation_time = 0.1;      ///< "relaxation": tau of the velocity towards the belt's [s]
   PositionMeasurementModel measurement;
 };
 
-/// The filter the parameters describe. Throws std::invalid_argument on parameters out of range.
-std::unique_ptr<MotionFilter> make_motion_filter(const MotionFilterParameters& parameters);
+/// The filter the parameters describe; `belt_speed` [m/s] is the scene's (only "relaxation"
+/// uses it). Throws std::invalid_argument on parameters out of range.
+std::unique_ptr<MotionFilter> make_motion_filter(const MotionFilterParameters& parameters, double belt_speed);
 
 }  // namespace sorter::tracking

@@ -24,11 +24,6 @@ struct NozzleBar {
   void validate() const;  ///< throws std::invalid_argument (also for a pitch that overflows)
 };
 
-/// The filtered state at a track's last measurement.
-struct ExitState {
-  double t = 0.0, x = 0.0, y = 0.0, vx = 0.0, vy = 0.0;
-};
-
 struct BarCrossing {
   double t = 0.0;  ///< predicted time at the jets' plane [s]
   double y = 0.0;  ///< predicted y there [m]
