@@ -13,6 +13,7 @@ import numpy as np
 TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_eval import compare  # noqa: E402
+from sorter_eval import cost  # noqa: E402
 from sorter_eval import errors  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
 from sorter_eval import study_table  # noqa: E402
@@ -632,6 +633,64 @@ class Compare(unittest.TestCase):
         os.remove(os.path.join(self.results[0], "base-idealcv", "1", "release.csv"))
         with self.assertRaisesRegex(InputError, "release.csv: cannot open"):
             compare.compare(self.results, "base", ["idealcv"], [1])
+
+
+class Cost(unittest.TestCase):
+    """`evaluate cost` on two settings of one case, one seed each: a fork, a ground truth with
+    three bodies at the belt end and its deviations, an ideal-CV flight stage (SEPARATION);
+    values by hand."""
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.folders = []
+        for name, cpu, vx_offset, spread in (("fine", (300.0, 120.0, 12.0), 0.0, 1.0), ("coarse", (80.0, 30.0, 9.0), 1.0, 3.0)):
+            top = os.path.join(self.tmp.name, name)
+            fork, truth, flight = (os.path.join(top, p, "1") for p in ("base-fork", "base", "base-idealcv"))
+            for d in (fork, truth, flight, os.path.join(truth, "accuracy")):
+                os.makedirs(d, exist_ok=True)
+            write(fork, "run.json", json.dumps(dict(status="finished", cpu_time_s=cpu[1])))
+            write(truth, "run.json", json.dumps(dict(status="finished", cpu_time_s=cpu[0], variables=dict(
+                fork="read", fork_file=os.path.join(fork, "fork.restart")))))
+            write(truth, "crossings.csv", CROSSING_HEADER + "".join(
+                f"{b},1,1,1,x,0,+1,{1.0 + b},0,0.01,0.002,{1.0 + 0.1 * b + vx_offset},0,{-0.1 * b}\n" for b in (1, 2, 3)))
+            write(truth, "accuracy/deviations.csv", "model,id,time_ms,y_mm\n" + "".join(
+                f"ideal CV,{i},{spread * i},0.5\n" for i in range(1, 6)))
+            write(flight, "run.json", json.dumps(dict(status="finished", cpu_time_s=cpu[2], belt_stage=truth)))
+            write(flight, "separation.csv", SEPARATION)
+            self.folders.append(top)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_cost_and_error_of_each_setting_by_hand(self):
+        fine, coarse = (cost.setting(f, "base", ["idealcv"], [1], label) for f, label in zip(self.folders, ("1x", "2x")))
+        # Belt stage: ground truth + fork; flight stage its own CPU.
+        self.assertEqual((fine.belt_cpu, coarse.belt_cpu), (420.0, 110.0))
+        self.assertEqual((fine.flight_cpu, coarse.flight_cpu), ({"idealcv": 12.0}, {"idealcv": 9.0}))
+        # Deviations i and 3 i ms (i = 1 .. 5): quartiles 2 and 4, 6 and 12.
+        self.assertAlmostEqual(fine.time_iqr["idealcv"], 2.0, places=9)
+        self.assertAlmostEqual(coarse.time_iqr["idealcv"], 6.0, places=9)
+        # SEPARATION: red 1 of 2 ejected, blue 1 of 3.
+        self.assertEqual(fine.sorting["idealcv"], (1, 2, 1, 3))
+        # The same heights and vz, vx 1 m/s higher: KS p 1, 1 for those and 0.1 (2 of C(6, 3)) for vx.
+        p = cost.ks_against(fine.belt_end, coarse.belt_end)
+        self.assertEqual((p[0], p[2]), (1.0, 1.0))
+        self.assertAlmostEqual(p[1], 0.1, places=12)
+
+    def test_command_line(self):
+        out = os.path.join(self.tmp.name, "out")
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "cost", *self.folders, "--case", "base",
+                            "--models", "idealcv", "--seeds", "1", "--labels", "1x", "2x", "--out", out],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "cost.md")) as f:
+            text = f.read()
+        self.assertIn("| 2x | 1 | 110 | 9 | 3 | 2.2000 | 1.00, 0.10, 1.00 | 6.000 |", text)
+        self.assertIn("| 1x | 1 of 2, 50.0 % (9.5 .. 90.5) | 1 of 3, 33.3 % (6.1 .. 79.2) |", text)
+        self.assertTrue(os.path.exists(os.path.join(out, "cost.svg")))
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "cost", *self.folders, "--labels", "only one"],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--labels: expected 2 labels", r.stderr)
 
 
 if __name__ == "__main__":
