@@ -9,23 +9,13 @@
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/imm_filter.h"
+#include "test_models.h"
 
 using namespace sorter::tracking;
+using testing::camera;
+using testing::white_noise;
 
 namespace {
-
-ConstantVelocityModel steady_model(double q) {
-  ConstantVelocityModel m;
-  m.acceleration_density_x = q;
-  m.acceleration_density_y = q;
-  return m;
-}
-
-PositionMeasurementModel camera(double sigma) {
-  PositionMeasurementModel m;
-  m.sigma = sigma;
-  return m;
-}
 
 Estimate born_at(double x, double vx) {
   Estimate e;
@@ -41,7 +31,7 @@ TEST_CASE("the switching probabilities are a Markov chain's: rows of one, compos
   ManoeuvreModel m;
   m.quiet_time = 0.3;
   m.manoeuvre_time = 0.02;
-  const InteractingMultipleModelFilter imm(steady_model(0.01), m, camera(1e-4));
+  const InteractingMultipleModelFilter imm(white_noise(0.01), m, camera(1e-4));
   const Eigen::Matrix2d p1 = imm.transition_probabilities(0.005);
   const Eigen::Matrix2d p2 = imm.transition_probabilities(0.012);
   CHECK(p1.row(0).sum() == Approx(1.0));
@@ -65,8 +55,8 @@ TEST_CASE("two identical models are one Kalman filter", "[imm]") {
   // the IMM must then be the constant-velocity filter step by step.
   ManoeuvreModel same;
   same.acceleration_density = 0.5;
-  const InteractingMultipleModelFilter imm(steady_model(0.5), same, camera(2e-4));
-  const KalmanFilter kf(steady_model(0.5), camera(2e-4));
+  const InteractingMultipleModelFilter imm(white_noise(0.5), same, camera(2e-4));
+  const KalmanFilter kf(white_noise(0.5), camera(2e-4));
   FilterState s = imm.start(born_at(-0.1, 1.0));
   Estimate e = born_at(-0.1, 1.0);
   std::mt19937 rng(5);
@@ -86,7 +76,7 @@ TEST_CASE("two identical models are one Kalman filter", "[imm]") {
 TEST_CASE("a mode's probability is its prior times its likelihood, as worked out by hand", "[imm]") {
   ManoeuvreModel m;
   m.acceleration_density = 100.0;
-  const InteractingMultipleModelFilter imm(steady_model(0.01), m, camera(1e-4));
+  const InteractingMultipleModelFilter imm(white_noise(0.01), m, camera(1e-4));
   Estimate settled = born_at(0.0, 1.0);  // a track that knows its velocity to 0.1 mm/s
   settled.covariance.diagonal() << 1e-10, 1e-8, 1e-10, 1e-8;
   const FilterState predicted = imm.predict(imm.start(settled), 0.005);
@@ -117,7 +107,7 @@ double caught_by_the_belt(double t) { return t <= 0.1 ? -0.1 + 1.0 * t : -0.1 + 
 }  // namespace
 
 TEST_CASE("exact constant velocity is followed exactly, a sudden change is caught and left", "[imm]") {
-  const InteractingMultipleModelFilter imm(steady_model(0.01), ManoeuvreModel{}, camera(1e-6));
+  const InteractingMultipleModelFilter imm(white_noise(0.01), ManoeuvreModel{}, camera(1e-6));
   FilterState s = imm.start(born_at(-0.1, 1.1));
   double manoeuvre_peak = 0.0;
   for (int k = 1; k <= 60; ++k) {
@@ -142,8 +132,8 @@ TEST_CASE("behind a noisy camera the change is followed faster than by the stead
   // (sigma^2 / q)^(1/4) = 30 ms, and lags the change; the manoeuvre model does not.
   double imm_error = 0.0, steady_error = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed) {
-    const InteractingMultipleModelFilter imm(steady_model(0.01), ManoeuvreModel{}, camera(1e-4));
-    const KalmanFilter steady_only(steady_model(0.01), camera(1e-4));
+    const InteractingMultipleModelFilter imm(white_noise(0.01), ManoeuvreModel{}, camera(1e-4));
+    const KalmanFilter steady_only(white_noise(0.01), camera(1e-4));
     FilterState s = imm.start(born_at(-0.1, 1.1));
     Estimate e = born_at(-0.1, 1.1);
     std::mt19937_64 rng(seed);
@@ -164,20 +154,20 @@ TEST_CASE("behind a noisy camera the change is followed faster than by the stead
 }
 
 TEST_CASE("the IMM refuses what would give NaN", "[imm]") {
-  const InteractingMultipleModelFilter imm(steady_model(0.01), ManoeuvreModel{}, camera(1e-4));
+  const InteractingMultipleModelFilter imm(white_noise(0.01), ManoeuvreModel{}, camera(1e-4));
   const FilterState s = imm.start(born_at(0.0, 1.0));
   for (const double dt : {0.0, -0.005, std::nan(""), HUGE_VAL}) {
     CHECK_THROWS_AS(imm.predict(s, dt), std::invalid_argument);
   }
   ManoeuvreModel bad;
   bad.quiet_time = 0.0;
-  CHECK_THROWS_AS(InteractingMultipleModelFilter(steady_model(0.01), bad, camera(1e-4)), std::invalid_argument);
+  CHECK_THROWS_AS(InteractingMultipleModelFilter(white_noise(0.01), bad, camera(1e-4)), std::invalid_argument);
   bad = {};
   bad.manoeuvre_time = std::nan("");
-  CHECK_THROWS_AS(InteractingMultipleModelFilter(steady_model(0.01), bad, camera(1e-4)), std::invalid_argument);
+  CHECK_THROWS_AS(InteractingMultipleModelFilter(white_noise(0.01), bad, camera(1e-4)), std::invalid_argument);
   bad = {};
   bad.acceleration_density = -1.0;
-  CHECK_THROWS_AS(InteractingMultipleModelFilter(steady_model(0.01), bad, camera(1e-4)), std::invalid_argument);
+  CHECK_THROWS_AS(InteractingMultipleModelFilter(white_noise(0.01), bad, camera(1e-4)), std::invalid_argument);
   FilterState broken = s;
   broken.estimate.mean(0) = std::nan("");
   broken.modes[1].mean(0) = std::nan("");

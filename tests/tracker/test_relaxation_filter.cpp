@@ -3,29 +3,18 @@
 // against an independent integration and its constant-velocity limit, and its ride to the belt
 // end against the closed-form position.
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Cholesky>
 #include <catch2/catch.hpp>
 
 #include "sorter/tracking/relaxation_filter.h"
+#include "test_models.h"
 
 using namespace sorter::tracking;
+using testing::camera;
+using testing::white_noise;
 
 namespace {
-
-ConstantVelocityModel noise(double q) {
-  ConstantVelocityModel m;
-  m.acceleration_density_x = q;
-  m.acceleration_density_y = q;
-  return m;
-}
-
-PositionMeasurementModel camera(double sigma) {
-  PositionMeasurementModel m;
-  m.sigma = sigma;
-  return m;
-}
 
 // A body landing at vx0 = 0.6 m/s and vy0 = 0.05 m/s on a belt at u = 1.1 m/s, relaxing with
 // tau: x(t) = x0 + u t + (vx0 - u) tau (1 - e^(-t/tau)), y(t) = y0 + vy0 tau (1 - e^(-t/tau)).
@@ -42,7 +31,7 @@ struct Landing {
 
 TEST_CASE("an exact relaxing trajectory is followed exactly", "[relaxation]") {
   const Landing body;
-  const RelaxationFilter filter(noise(1e-6), body.tau, body.u, camera(1e-7));
+  const RelaxationFilter filter(white_noise(1e-6), body.tau, body.u, camera(1e-7));
   Estimate e;
   e.mean << body.x0, body.u, body.y0, 0.0;  // born with the belt's velocity, as the tracker does
   e.covariance = Covariance::Zero();
@@ -69,7 +58,7 @@ TEST_CASE("the process noise is the integrated relaxing velocity's, and constant
   // Cov = q integral over r in [0, dt] of a(r) a(r)^T dr with a(r) = (tau (1 - e^(-(dt-r)/tau)), e^(-(dt-r)/tau)),
   // integrated here by the midpoint rule on 200,000 panels.
   const double tau = 0.08, dt = 0.012, q = 0.7;
-  const RelaxationFilter filter(noise(q), tau, 1.1, camera(1e-4));
+  const RelaxationFilter filter(white_noise(q), tau, 1.1, camera(1e-4));
   const Covariance analytic = filter.process_noise(dt);
   const int panels = 200000;
   double xx = 0.0, xv = 0.0, vv = 0.0;
@@ -90,7 +79,7 @@ TEST_CASE("the process noise is the integrated relaxing velocity's, and constant
 
   // tau >> dt: constant velocity's q [dt^3/3, dt^2/2, dt], on both sides of the series' switch
   for (const double long_tau : {1.0, 100.0, 1e6}) {
-    const RelaxationFilter slow(noise(q), long_tau, 1.1, camera(1e-4));
+    const RelaxationFilter slow(white_noise(q), long_tau, 1.1, camera(1e-4));
     const Covariance c = slow.process_noise(dt);
     const double h = dt / long_tau;
     CHECK(c(0, 0) == Approx(q * dt * dt * dt / 3.0).epsilon(h + 1e-12));
@@ -98,13 +87,13 @@ TEST_CASE("the process noise is the integrated relaxing velocity's, and constant
     CHECK(c(1, 1) == Approx(q * dt).epsilon(h + 1e-12));
   }
   // the series and the closed form agree where they meet (dt / tau = 1e-2)
-  const RelaxationFilter below(noise(q), dt / 0.0099999, 1.1, camera(1e-4));
-  const RelaxationFilter above(noise(q), dt / 0.0100001, 1.1, camera(1e-4));
+  const RelaxationFilter below(white_noise(q), dt / 0.0099999, 1.1, camera(1e-4));
+  const RelaxationFilter above(white_noise(q), dt / 0.0100001, 1.1, camera(1e-4));
   CHECK(below.process_noise(dt)(0, 0) == Approx(above.process_noise(dt)(0, 0)).epsilon(1e-5));
 }
 
 TEST_CASE("the covariance stays symmetric positive definite, and bad input is refused", "[relaxation]") {
-  const RelaxationFilter filter(noise(0.01), 0.1, 1.1, camera(1e-9));
+  const RelaxationFilter filter(white_noise(0.01), 0.1, 1.1, camera(1e-9));
   Estimate e;
   e.mean << -0.1, 1.1, 0.0, 0.0;
   e.covariance.diagonal() << 1.0, 1e4, 1.0, 1e4;
@@ -117,9 +106,9 @@ TEST_CASE("the covariance stays symmetric positive definite, and bad input is re
     REQUIRE(s.estimate.covariance.llt().info() == Eigen::Success);
   }
   for (const double dt : {0.0, -0.005, std::nan(""), HUGE_VAL}) CHECK_THROWS_AS(filter.predict(s, dt), std::invalid_argument);
-  CHECK_THROWS_WITH(RelaxationFilter(noise(0.01), 0.0, 1.1, camera(1e-4)), Catch::Contains("relaxation time"));
-  CHECK_THROWS_WITH(RelaxationFilter(noise(0.01), 0.1, -1.0, camera(1e-4)), Catch::Contains("belt speed"));
-  CHECK_THROWS_AS(RelaxationFilter(noise(-1.0), 0.1, 1.1, camera(1e-4)), std::invalid_argument);
+  CHECK_THROWS_WITH(RelaxationFilter(white_noise(0.01), 0.0, 1.1, camera(1e-4)), Catch::Contains("relaxation time"));
+  CHECK_THROWS_WITH(RelaxationFilter(white_noise(0.01), 0.1, -1.0, camera(1e-4)), Catch::Contains("belt speed"));
+  CHECK_THROWS_AS(RelaxationFilter(white_noise(-1.0), 0.1, 1.1, camera(1e-4)), std::invalid_argument);
   FilterState broken = s;
   broken.estimate.mean(1) = std::nan("");
   CHECK_THROWS_WITH(filter.predict(broken, 0.005), Catch::Contains("not finite"));
@@ -129,7 +118,7 @@ TEST_CASE("the ride to the belt end follows the relaxation to where it reaches t
   for (const double vx0 : {0.6, 1.1, 1.6}) {  // slower than the belt, riding with it, faster
     Landing body;
     body.vx0 = vx0;
-    const RelaxationFilter filter(noise(0.01), body.tau, body.u, camera(1e-4));
+    const RelaxationFilter filter(white_noise(0.01), body.tau, body.u, camera(1e-4));
     const ExitState at = filter.ride_to_belt_end(ExitState{0.0, body.x0, body.y0, body.vx0, body.vy0}, 0.0);
     CHECK(at.x == 0.0);
     CHECK(body.x(at.t) == Approx(0.0).margin(1e-14));
@@ -137,7 +126,7 @@ TEST_CASE("the ride to the belt end follows the relaxation to where it reaches t
     CHECK(at.vx == Approx(body.vx(at.t)).epsilon(1e-12));
     CHECK(at.vy == Approx(body.vy(at.t)).margin(1e-15));
   }
-  const RelaxationFilter filter(noise(0.01), 0.05, 1.1, camera(1e-4));
+  const RelaxationFilter filter(white_noise(0.01), 0.05, 1.1, camera(1e-4));
   // beyond the end, not moving downstream or not finite: the state as it is, for the flight's checks
   const ExitState beyond{0.3, 0.01, 0.0, 1.0, 0.0};
   CHECK(filter.ride_to_belt_end(beyond, 0.0).t == 0.3);

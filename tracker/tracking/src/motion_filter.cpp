@@ -8,29 +8,32 @@
 
 namespace sorter::tracking {
 
-ConstantVelocityFilter::ConstantVelocityFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement)
+SingleModelFilter::SingleModelFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement)
     : filter_(motion, measurement) {}
 
-FilterState ConstantVelocityFilter::start(const Estimate& initial) const {
+FilterState SingleModelFilter::start(const Estimate& initial) const {
   FilterState state;
   state.estimate = initial;
   return state;
 }
 
-FilterState ConstantVelocityFilter::predict(const FilterState& state, double dt) const {
-  FilterState out;
-  out.estimate = filter_.predict(state.estimate, dt);
-  return out;
-}
-
-Innovation ConstantVelocityFilter::innovation(const FilterState& predicted) const {
+Innovation SingleModelFilter::innovation(const FilterState& predicted) const {
   return filter_.innovation(predicted.estimate);
 }
 
-FilterState ConstantVelocityFilter::update(const FilterState& predicted, const Innovation& innovation,
-                                           const Position& z) const {
+FilterState SingleModelFilter::update(const FilterState& predicted, const Innovation& innovation,
+                                      const Position& z) const {
   FilterState out;
   out.estimate = filter_.update(predicted.estimate, innovation, z);
+  return out;
+}
+
+ConstantVelocityFilter::ConstantVelocityFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement)
+    : SingleModelFilter(motion, measurement) {}
+
+FilterState ConstantVelocityFilter::predict(const FilterState& state, double dt) const {
+  FilterState out;
+  out.estimate = kalman().predict(state.estimate, dt);
   return out;
 }
 

@@ -10,7 +10,7 @@ namespace sorter::tracking {
 
 RelaxationFilter::RelaxationFilter(ConstantVelocityModel noise, double relaxation_time, double belt_speed,
                                    PositionMeasurementModel measurement)
-    : noise_(noise), tau_(relaxation_time), belt_speed_(belt_speed), update_(noise, measurement) {
+    : SingleModelFilter(noise, measurement), noise_(noise), tau_(relaxation_time), belt_speed_(belt_speed) {
   if (!(tau_ > 0.0) || !std::isfinite(tau_)) {
     throw std::invalid_argument("belt relaxation: the relaxation time must be finite and > 0");
   }
@@ -41,12 +41,6 @@ Covariance RelaxationFilter::process_noise(double dt) const {
   return q;
 }
 
-FilterState RelaxationFilter::start(const Estimate& initial) const {
-  FilterState state;
-  state.estimate = initial;
-  return state;
-}
-
 FilterState RelaxationFilter::predict(const FilterState& state, double dt) const {
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     throw std::invalid_argument("belt relaxation: prediction needs a finite time step > 0, got " + std::to_string(dt));
@@ -72,17 +66,6 @@ FilterState RelaxationFilter::predict(const FilterState& state, double dt) const
   c += process_noise(dt);
   mirror_upper(c);
   if (!p.mean.allFinite() || !c.allFinite()) throw std::invalid_argument("belt relaxation prediction: state is not finite");
-  return out;
-}
-
-Innovation RelaxationFilter::innovation(const FilterState& predicted) const {
-  return update_.innovation(predicted.estimate);
-}
-
-FilterState RelaxationFilter::update(const FilterState& predicted, const Innovation& innovation,
-                                     const Position& z) const {
-  FilterState out;
-  out.estimate = update_.update(predicted.estimate, innovation, z);
   return out;
 }
 

@@ -51,20 +51,31 @@ public:
   }
 };
 
-/// Constant velocity alone: KalmanFilter behind the interface.
-class ConstantVelocityFilter final : public MotionFilter {
+/// One Kalman filter of [x, vx, y, vy] behind the interface: the start, the innovation and the
+/// update are the Kalman filter's (the camera measures x and y); a model of this kind differs
+/// from another only in its prediction.
+class SingleModelFilter : public MotionFilter {
 public:
-  ConstantVelocityFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement);
-
   FilterState start(const Estimate& initial) const override;
-  FilterState predict(const FilterState& state, double dt) const override;
   Innovation innovation(const FilterState& predicted) const override;
   FilterState update(const FilterState& predicted, const Innovation& innovation, const Position& z) const override;
   double measurement_sigma() const override { return filter_.measurement().sigma; }
   void set_measurement_sigma(double sigma) override { filter_.set_measurement_sigma(sigma); }
 
+protected:
+  SingleModelFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement);
+  const KalmanFilter& kalman() const noexcept { return filter_; }
+
 private:
   KalmanFilter filter_;
+};
+
+/// Constant velocity alone: KalmanFilter behind the interface.
+class ConstantVelocityFilter final : public SingleModelFilter {
+public:
+  ConstantVelocityFilter(ConstantVelocityModel motion, PositionMeasurementModel measurement);
+
+  FilterState predict(const FilterState& state, double dt) const override;
 };
 
 enum class MotionModelKind { constant_velocity, interacting_multiple_model, belt_relaxation };

@@ -4,7 +4,6 @@
 // sideways), and white-noise acceleration on top.
 #pragma once
 
-#include "sorter/tracking/kalman_filter.h"
 #include "sorter/tracking/motion_filter.h"
 
 namespace sorter::tracking {
@@ -16,23 +15,18 @@ namespace sorter::tracking {
 ///   Q_vv = q tau (1 - e^2) / 2,  Q_xv = q tau^2 (1 - e)^2 / 2,
 ///   Q_xx = q tau^3 (h - 2 (1 - e) + (1 - e^2) / 2),  h = dt / tau,
 /// which tends to constant velocity's q [dt^3/3, dt^2/2, dt] as tau grows.
-class RelaxationFilter final : public MotionFilter {
+class RelaxationFilter final : public SingleModelFilter {
 public:
-  /// Throws std::invalid_argument unless tau is finite and > 0, the belt speed finite, the
-  /// densities finite and >= 0 and the measurement sigma finite and > 0.
+  /// Throws std::invalid_argument unless tau is finite and > 0, the belt speed finite and > 0,
+  /// the densities finite and >= 0 and the measurement sigma finite and > 0.
   RelaxationFilter(ConstantVelocityModel noise, double relaxation_time, double belt_speed,
                    PositionMeasurementModel measurement);
 
-  FilterState start(const Estimate& initial) const override;
   FilterState predict(const FilterState& state, double dt) const override;
-  Innovation innovation(const FilterState& predicted) const override;
-  FilterState update(const FilterState& predicted, const Innovation& innovation, const Position& z) const override;
-  double measurement_sigma() const override { return update_.measurement().sigma; }
-  void set_measurement_sigma(double sigma) override { update_.set_measurement_sigma(sigma); }
   /// The relaxing ride to the belt end, solved for its time (Newton's method, bracketed).
   ExitState ride_to_belt_end(const ExitState& state, double belt_end_x) const override;
 
-  /// The process noise over dt (the formulas above; a series for dt / tau < 1e-3, where they
+  /// The process noise over dt (the formulas above; a series for dt / tau < 1e-2, where they
   /// would cancel).
   Covariance process_noise(double dt) const;
 
@@ -40,7 +34,6 @@ private:
   ConstantVelocityModel noise_;
   double tau_;
   double belt_speed_;
-  KalmanFilter update_;  ///< the measurement update is the Kalman filter's (the same H and R)
 };
 
 }  // namespace sorter::tracking
