@@ -93,15 +93,15 @@ def plot(settings, models, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.0, 4.0))
+    x = [s.belt_cpu for s in settings]
     for m in models:
-        x = [s.belt_cpu for s in settings]
-        y = [s.time_iqr[m] for s in settings]
-        ax.plot(x, y, "o-", label=ACCURACY_NAMES[m])
-        for s, xi, yi in zip(settings, x, y):
-            ax.annotate(s.label, (xi, yi), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        ax.plot(x, [s.time_iqr[m] for s in settings], "o-", label=ACCURACY_NAMES[m])
+    top = max(max(s.time_iqr.values()) for s in settings)
+    for s, xi in zip(settings, x):  # each setting named once, above the curves
+        ax.annotate(s.label, (xi, top), textcoords="offset points", xytext=(0, 8), ha="center", fontsize=8)
     ax.set_xlabel("belt stage CPU per seed [s]")
     ax.set_ylabel("time IQR at the bar [ms]")
-    ax.set_yscale("log")
+    ax.set_ylim(0.0, 1.25 * top)
     ax.legend()
     fig.tight_layout()
     for ext in (".png", ".svg"):
