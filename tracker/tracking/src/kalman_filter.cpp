@@ -20,12 +20,12 @@ constexpr int y_index = 2;
 bool all_finite(const Covariance& p) { return (p.array() * 0.0).sum() == 0.0; }
 bool all_finite(const State& x) { return (x.array() * 0.0).sum() == 0.0; }
 
+}  // namespace
+
 void require_finite(const Estimate& e, const char* where) {
   if (!all_finite(e.mean)) throw std::invalid_argument(std::string(where) + ": state is not finite");
   if (!all_finite(e.covariance)) throw std::invalid_argument(std::string(where) + ": covariance is not finite");
 }
-
-}  // namespace
 
 void mirror_upper(Covariance& p) {
   for (int j = 0; j < 4; ++j) {

@@ -65,7 +65,7 @@ FilterState RelaxationFilter::predict(const FilterState& state, double dt) const
   c.col(3) *= e;
   c += process_noise(dt);
   mirror_upper(c);
-  if (!p.mean.allFinite() || !c.allFinite()) throw std::invalid_argument("belt relaxation prediction: state is not finite");
+  require_finite(p, "belt relaxation prediction");
   return out;
 }
 

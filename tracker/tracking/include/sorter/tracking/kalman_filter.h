@@ -22,6 +22,10 @@ struct Estimate {
   Covariance covariance = Covariance::Identity();
 };
 
+/// Throws std::invalid_argument, "WHERE: state is not finite" (or covariance), unless every entry
+/// of the estimate is finite: no NaN leaves a filter step silently.
+void require_finite(const Estimate& estimate, const char* where);
+
 /// Constant velocity with continuous white-noise acceleration of spectral density q per axis.
 /// The discretisation is exact for any dt: Q = q [[dt^3/3, dt^2/2], [dt^2/2, dt]] per axis,
 /// the covariance of the integrated acceleration noise over dt (paper eq. 14: B w).
