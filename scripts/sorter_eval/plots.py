@@ -7,6 +7,7 @@ import os
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text in the vector files: editable, searchable
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -78,4 +79,36 @@ def sorting_bars(levels, models, path, title, axis_label=None):
     fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=len(models))
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.07, 1, 1))
+    save(fig, path)
+
+
+def deviation_series(levels, models, path, title, axis_label=None):
+    """The paper's figures 12 and 13 over one parameter: the deviations at the jets in time
+    (top row) and across the belt (bottom row), one column per prediction model (each on its
+    own scale: line scan's spread is a hundred times ideal CV's), a box per level. As in the
+    paper, outliers (beyond 1.5 IQR) are left out of the plot; their number is under each box.
+    levels: [(level text, {model: (time [ms], y [mm]) arrays, the seeds pooled})]."""
+    fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models), 6.4), squeeze=False)
+    for column, model in enumerate(models):
+        for row, unit in enumerate(("temporal deviation [ms]", "spatial deviation y [mm]")):
+            ax = axes[row][column]
+            present = [(text, runs[model][row]) for text, runs in levels if model in runs]
+            stats = []
+            for text, values in present:
+                s = box_stats(values)
+                stats.append({"label": f"{text}\nn {s.n}, {s.outliers} out", "med": s.median, "q1": s.q1,
+                              "q3": s.q3, "whislo": s.whisker_low, "whishi": s.whisker_high})
+            if stats:
+                ax.bxp(stats, showfliers=False, boxprops=dict(color=f"C{column}"), medianprops=dict(color="black"))
+            ax.tick_params(axis="x", labelsize=7)
+            ax.axhline(0.0, color="0.6", linewidth=0.8)
+            ax.grid(axis="y", alpha=0.3)
+            if column == 0:
+                ax.set_ylabel(unit)
+            if row == 0:
+                ax.set_title(model)
+            elif axis_label:
+                ax.set_xlabel(axis_label)
+    fig.suptitle(title)
+    fig.tight_layout()
     save(fig, path)

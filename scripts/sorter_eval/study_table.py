@@ -6,6 +6,8 @@ averaged in."""
 import csv
 import os
 
+import numpy as np
+
 from sorter_cases.records import read_run_record
 
 from . import scoring
@@ -17,23 +19,21 @@ COLUMNS = ("case", "model", "seed", "red_total", "red_ejected_pct", "blue_total"
 ACCURACY_NAMES = {"tracking": "tracking", "linescan": "line scan", "idealcv": "ideal CV"}
 
 
-def deviation_spreads(path, model):
-    """(time IQR [ms], y IQR [mm]) of one model's deviations at the jets in a ground truth's
-    deviations.csv (scripts/evaluate accuracy), or (None, None) where it holds none."""
+def recorded_deviations(path, model):
+    """(time [ms], y [mm]) arrays of one model's deviations at the jets in a ground truth's
+    deviations.csv (scripts/evaluate accuracy), or None where it holds none."""
     if not os.path.exists(path):
-        return None, None
+        return None
     times, ys = [], []
     for row in read_table(path, ("model", "time_ms", "y_mm"), numeric=("time_ms", "y_mm")):
         if row["model"] == model:
             times.append(row["time_ms"])
             ys.append(row["y_mm"])
-    if not times:
-        return None, None
-    return scoring.box_stats(times).iqr, scoring.box_stats(ys).iqr
+    return (np.asarray(times), np.asarray(ys)) if times else None
 
 
-def own_tracking_spreads(run, record, recording, bar_x=0.075):
-    """(time IQR [ms], y IQR [mm]) of a tracking flight stage's own tracker predictions (the
+def own_tracking_deviations(run, record, recording, bar_x=0.075):
+    """(time [ms], y [mm]) arrays of a tracking flight stage's own tracker predictions (the
     replay that decided its valves, with whatever options it ran) against its ground truth's
     crossings of the jets' plane, the bodies known from the recording's truth file (the case's
     own frames: the ground truth's, or a crop of them). None for a live run (its camera keeps
@@ -46,9 +46,26 @@ def own_tracking_spreads(run, record, recording, bar_x=0.075):
     at_jets = scoring.first_crossings(os.path.join(belt_stage, "crossings.csv"), bar_x, dim="jets")
     by_body, _ = scoring.tracker_predictions(predictions, truth)
     d = scoring.deviations(by_body, at_jets)
-    if d.time_ms.size == 0:
-        return None
-    return scoring.box_stats(d.time_ms).iqr, scoring.box_stats(d.y_mm).iqr
+    return (d.time_ms, d.y_mm) if d.time_ms.size else None
+
+
+def model_deviations(results, case, model, seed):
+    """(time [ms], y [mm]) deviations at the jets of one sorting model on one seed of a case:
+    for a tracking flight stage those of its own replay, otherwise (and for a tracking run
+    without its own) those of the seed's ground truth (results/<case>/<seed>/accuracy); None
+    where neither exists."""
+    run = os.path.join(results, f"{case}-{model}", str(seed))
+    recording = os.path.join(results, case, str(seed))
+    record = read_run_record(run) if model == "tracking" else None
+    own = own_tracking_deviations(run, record, recording) if record else None
+    return own or recorded_deviations(os.path.join(recording, "accuracy", "deviations.csv"), ACCURACY_NAMES[model])
+
+
+def spreads(deviations):
+    """(time IQR [ms], y IQR [mm]) of a (time, y) pair of deviations, or (None, None)."""
+    if deviations is None:
+        return None, None
+    return scoring.box_stats(deviations[0]).iqr, scoring.box_stats(deviations[1]).iqr
 
 
 def cpu_of(run_dir):
@@ -125,10 +142,7 @@ def study_rows(results, cases, models, seeds):
                     if record.get("cpu_time_s") is not None:
                         row["cpu_s"] = round(record["cpu_time_s"] + replay, 1)
                     row["shared_cpu_s"] = shared_cpu(record)
-                recording = os.path.join(results, case, str(seed))
-                own = own_tracking_spreads(run, record, recording) if model == "tracking" else None
-                row["time_iqr_ms"], row["y_iqr_mm"] = own or deviation_spreads(
-                    os.path.join(recording, "accuracy", "deviations.csv"), ACCURACY_NAMES[model])
+                row["time_iqr_ms"], row["y_iqr_mm"] = spreads(model_deviations(results, case, model, seed))
                 rows.append(row)
     return rows
 

@@ -341,6 +341,28 @@ class RunStudy(unittest.TestCase):
             figures = [line for line in r.stdout.splitlines() if line.startswith("![")]
             self.assertEqual(figures, ["![sorting over the belt length](sorting-demo-belt_length.png)"])
 
+    def test_deviation_box_plots_pool_the_seeds_of_each_level(self):
+        def deviations(results, case, seed, times):
+            folder = os.path.join(results, case, str(seed), "accuracy")
+            os.makedirs(folder)
+            with open(os.path.join(folder, "deviations.csv"), "w") as f:
+                f.write("model,id,time_ms,y_mm\n" + "".join(f"line scan,{i},{t},{-t}\n" for i, t in enumerate(times)))
+        with tempfile.TemporaryDirectory() as results:
+            deviations(results, "demo", 1, [0, 0, 1, 1])
+            deviations(results, "demo", 2, [1, 2, 3, 4, 5])
+            deviations(results, "demo-belt-0.60", 1, [0, 0, 0, 0, 10])  # 10 lies beyond 1.5 IQR (0)
+            deviations(results, "demo-maize", 1, [1, 2])  # not in this study: no level of its own
+            r = run("demo", "demo-belt-0.60", "--seeds", "2", "--models", "linescan", "--results", results, "--summary")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            figures = [line for line in r.stdout.splitlines() if line.startswith("![deviation")]
+            self.assertEqual(figures, ["![deviation at the jets over the belt length](deviation-demo-belt_length.png)"])
+            with open(os.path.join(results, "deviation-demo-belt_length.svg")) as f:
+                svg = f.read()
+            self.assertEqual(svg.count("n 9, 0 out"), 2)  # both seeds of demo, in time and in y
+            self.assertEqual(svg.count("n 5, 1 out"), 2)
+            self.assertNotIn("n 2,", svg)
+            self.assertTrue(os.path.getsize(os.path.join(results, "deviation-demo-belt_length.png")) > 0)
+
     def test_a_camera_with_a_centroid_error_records_and_sorts_and_crops_as_without(self):
         r = run("base", "rate-100", "--seeds", "1", "--models", "tracking", "--camera-noise", "0.0003",
                 "--dry-run", "--results", "/r")
