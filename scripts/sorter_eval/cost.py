@@ -43,12 +43,9 @@ def setting(results, case, models, seeds, label):
     belt_cpu = mean([next((r.get("shared_cpu_s") for r in rows if r["seed"] == seed), None) for seed in found])
     sorting = {}
     for model in models:
-        mine = [r for r in rows if r["model"] == model]
+        mine = [r for r in rows if r["model"] == model and "red_total" in r]  # scored: a separation file
         if mine:
-            red_ejected = sum(round(r["red_total"] * r["red_ejected_pct"] / 100.0) for r in mine)
-            blue_ejected = sum(round(r["blue_total"] * r["blue_ejected_pct"] / 100.0) for r in mine)
-            sorting[model] = (red_ejected, sum(r["red_total"] for r in mine), blue_ejected,
-                              sum(r["blue_total"] for r in mine))
+            sorting[model] = tuple(sum(r[k] for r in mine) for k in ("red_ejected", "red_total", "blue_ejected", "blue_total"))
     return Setting(label, found, belt_cpu,
                    {m: mean([r.get("cpu_s") for r in rows if r["model"] == m]) for m in models},
                    np.array(belt_end).reshape(-1, 3),

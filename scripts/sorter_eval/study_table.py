@@ -137,7 +137,8 @@ def study_rows(results, cases, models, seeds):
                 if record["status"] == "finished" and os.path.exists(separation):
                     q = scoring.sorting_quality(separation)
                     row.update(red_total=q.red, red_ejected_pct=q.correctly_ejected,
-                               blue_total=q.blue, blue_ejected_pct=q.falsely_ejected)
+                               blue_total=q.blue, blue_ejected_pct=q.falsely_ejected,
+                               red_ejected=q.red_rejected, blue_ejected=q.blue_rejected)  # counts: not in the CSV
                     replay = (record.get("tracker") or {}).get("cpu_time_s", 0.0)
                     if record.get("cpu_time_s") is not None:
                         row["cpu_s"] = round(record["cpu_time_s"] + replay, 1)
