@@ -66,5 +66,27 @@ class FirstError(unittest.TestCase):
         self.assertEqual(run_stability.first_error("Step Time\n 0 0\n", -11), "exit -11")
 
 
+class IdenticalRecords(unittest.TestCase):
+    def test_records_and_frames_compared_byte_for_byte(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            first, other = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            for run, crossings, frame1 in ((first, "1,2\n", "x"), (other, "1,2\n", "y")):
+                os.makedirs(os.path.join(run, "frames"))
+                with open(os.path.join(run, "crossings.csv"), "w") as f:
+                    f.write(crossings)
+                with open(os.path.join(run, "frames", "frame_0.txt"), "w") as f:
+                    f.write("same")
+                with open(os.path.join(run, "frames", "frame_1.txt"), "w") as f:
+                    f.write(frame1)
+            with open(os.path.join(first, "departures.csv"), "w") as f:
+                f.write("id\n")  # the other run has none: not identical
+            with open(os.path.join(first, "truth.csv"), "w") as f, open(os.path.join(other, "truth.csv"), "w") as g:
+                f.write("t,x\n0,1.0\n")
+                g.write("t,x\n0,1.1\n")  # same size, other bytes
+            records, of, frames, of_frames = run_stability.identical_records(first, other)
+            self.assertEqual((records, of, frames, of_frames), (1, len(run_stability.RECORDS), 1, 2))
+
+
 if __name__ == "__main__":
     unittest.main()
