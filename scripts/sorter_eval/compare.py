@@ -2,16 +2,18 @@
 """Two results folders' sorting runs of one case against each other (staged against whole runs,
 two builds, two settings): per model the caught red and blue bodies ejected in each, pooled over
 the seeds, with 95 % Wilson intervals and Fisher's exact test of the two shares; per seed the
-bodies whose belt stage the two runs share (their belt-end crossings agree) and whether those
-ended in the same compartment, and whether the bodies after the divergence left the belt alike
-(Kolmogorov-Smirnov); the CPU time of each run."""
+bodies whose belt stage the two runs share (their belt-end crossings agree), whether those
+ended in the same compartment and which red ones only one run ejected (pooled: the exact
+McNemar test, for two flight stages of one ground truth the test that pairs every body), and
+whether the bodies after the divergence left the belt alike (Kolmogorov-Smirnov); the CPU time
+of each run."""
 import json
 import os
 from dataclasses import dataclass
 
 import numpy as np
 
-from scipy.stats import fisher_exact, ks_2samp
+from scipy.stats import binomtest, fisher_exact, ks_2samp
 
 from .scoring import first_crossings, sorting_quality, wilson_interval
 from .tables import InputError, read_table
@@ -25,6 +27,7 @@ class SeedComparison:
     seed: int
     shared: int           # bodies whose belt-end crossing agrees in both runs
     same_compartment: int  # of those, the bodies caught in the same compartment by both
+    red_only: tuple       # of those, red bodies that only the first / only the second run ejected
     last_shared: float    # the latest belt-end time among them [s] (nan when none)
     cpu: tuple            # run_cpu of the two runs: (CPU seconds or None, complete)
     # The bodies after the divergence (not shared), at the belt end: Kolmogorov-Smirnov p of the
@@ -44,6 +47,7 @@ class ModelComparison:
     p_red: float   # Fisher's exact test, two-sided, of the red shares
     p_blue: float
     per_seed: list  # SeedComparison
+    p_paired: float  # exact McNemar test of the red bodies ejected by one run only, seeds pooled
 
 
 def run_record(run_dir):
@@ -58,23 +62,23 @@ def run_record(run_dir):
 
 
 def outcomes(run_dir):
-    """(belt-end crossings {id: (t, y, z, vx, vz)}, compartments {id: compartment}, the number of
+    """(belt-end crossings {id: (t, y, z, vx, vz)}, {id: (compartment, colour)}, the number of
     upstream crossings of the belt end) of one sorting run,
     both keyed by the bodies' ids in the belt stage: a flight stage's own ids are mapped back
     through its release.csv, and its belt-end crossings are its ground truth's (run.json's
     belt_stage)."""
     record = run_record(run_dir) or {}
-    separation = read_table(os.path.join(run_dir, "separation.csv"), ("id", "compartment"))
+    separation = read_table(os.path.join(run_dir, "separation.csv"), ("id", "color", "compartment"), numeric=("color",))
     belt_stage = record.get("belt_stage")
     if belt_stage:
         release = {r["id"]: r["source_id"] for r in read_table(os.path.join(run_dir, "release.csv"), ("id", "source_id"))}
         missing = [r["id"] for r in separation if r["id"] not in release]
         if missing:
             raise InputError(f"{os.path.join(run_dir, 'release.csv')}: no source id for bodies {', '.join(missing[:5])}")
-        compartments = {int(release[r["id"]]): r["compartment"] for r in separation}
+        compartments = {int(release[r["id"]]): (r["compartment"], r["color"]) for r in separation}
         crossings_path = os.path.join(belt_stage, "crossings.csv")
     else:
-        compartments = {int(r["id"]): r["compartment"] for r in separation}
+        compartments = {int(r["id"]): (r["compartment"], r["color"]) for r in separation}
         crossings_path = os.path.join(run_dir, "crossings.csv")
     belt_end = {body: (c.t, c.y, c.z, c.vx, c.vz) for body, c in first_crossings(crossings_path, 0.0).items()}
     backward = sum(1 for r in read_table(crossings_path, ("dim", "plane", "direction"), numeric=("plane", "direction"))
@@ -98,7 +102,7 @@ def finished(run_dir):
     return record is not None and record.get("status") == "finished"
 
 
-def compare_seed(seed, dirs):
+def compare_seed(seed, dirs, reject_color=1):
     (ends_a, comp_a, back_a), (ends_b, comp_b, back_b) = outcomes(dirs[0]), outcomes(dirs[1])
     shared = [body for body, c in ends_a.items() if body in ends_b and body in comp_a and body in comp_b
               and all(abs(x - y) <= SHARED_TOLERANCE for x, y in zip(c[:3], ends_b[body][:3]))]
@@ -110,7 +114,11 @@ def compare_seed(seed, dirs):
         median_dvx = float(np.median(after[1][:, 3]) - np.median(after[0][:, 3]))
     else:
         p, dvx, median_dvx = (float("nan"),) * 3, float("nan"), float("nan")
-    return SeedComparison(seed, len(shared), sum(comp_a[b] == comp_b[b] for b in shared),
+    ejected = [[comp[b][0] == "reject" for b in shared] for comp in (comp_a, comp_b)]
+    red = [comp_a[b][1] == reject_color for b in shared]
+    red_only = tuple(sum(r and mine and not theirs for r, mine, theirs in zip(red, ejected[k], ejected[1 - k]))
+                     for k in (0, 1))
+    return SeedComparison(seed, len(shared), sum(comp_a[b][0] == comp_b[b][0] for b in shared), red_only,
                           max((ends_a[b][0] for b in shared), default=float("nan")), cpu, p, dvx, median_dvx,
                           (back_a, back_b))
 
@@ -132,8 +140,10 @@ def compare(results, case, models, seeds, reject_color=1):
         (ra, na, ba, nba), (rb, nb, bb, nbb) = counts
         p_red = fisher_exact([[ra, na - ra], [rb, nb - rb]])[1] if na and nb else float("nan")
         p_blue = fisher_exact([[ba, nba - ba], [bb, nbb - bb]])[1] if nba and nbb else float("nan")
-        found.append(ModelComparison(model, [s for s, _ in pairs], tuple(counts), p_red, p_blue,
-                                     [compare_seed(s, dirs) for s, dirs in pairs]))
+        per_seed = [compare_seed(s, dirs, reject_color) for s, dirs in pairs]
+        only_a, only_b = (sum(s.red_only[k] for s in per_seed) for k in (0, 1))
+        p_paired = binomtest(only_a, only_a + only_b).pvalue if only_a + only_b else 1.0
+        found.append(ModelComparison(model, [s for s, _ in pairs], tuple(counts), p_red, p_blue, per_seed, p_paired))
     return found
 
 
@@ -146,11 +156,13 @@ def report(comparisons, results, labels, case):
     a, b = labels
     lines = [f"{case}: {a} ({results[0]}) against {b} ({results[1]}); 95 % Wilson intervals, Fisher's exact test", "",
              f"| model | seeds | {a}: correctly ejected | {b}: correctly ejected | p | {a}: falsely ejected | "
-             f"{b}: falsely ejected | p |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+             f"{b}: falsely ejected | p | red of the shared bodies ejected by {a} only / {b} only (McNemar p) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for c in comparisons:
         (ra, na, ba, nba), (rb, nb, bb, nbb) = c.counts
+        only = [sum(s.red_only[k] for s in c.per_seed) for k in (0, 1)]
         lines.append(f"| {c.model} | {', '.join(map(str, c.seeds))} | {share(ra, na)} | {share(rb, nb)} | {c.p_red:.2f} | "
-                     f"{share(ba, nba)} | {share(bb, nbb)} | {c.p_blue:.2f} |")
+                     f"{share(ba, nba)} | {share(bb, nbb)} | {c.p_blue:.2f} | {only[0]} / {only[1]} ({c.p_paired:.2f}) |")
     lines += ["", f"| model | seed | bodies sharing the belt stage | of those, same compartment | last shared belt-end time [s] | "
               f"after it, KS p of z, vx, vz at the belt end | mean, median vx {b} - {a} [mm/s] | "
               f"upstream belt-end crossings {a} / {b} | CPU {a} / {b} [s] |",
@@ -161,9 +173,12 @@ def report(comparisons, results, labels, case):
             ratio = f" = {cpu_a / cpu_b:.3f}" if cpu_a and cpu_b and whole_a and whole_b else ""
             cpu = " / ".join("-" if v is None else (f"{v:.0f}" if whole else f">= {v:.0f}")
                              for v, whole in s.cpu) + ratio
-            ks = ", ".join(f"{p:.2f}" for p in s.after_divergence_p)
-            lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {s.last_shared:.3f} | {ks} | "
-                         f"{s.after_divergence_dvx * 1e3:+.1f}, {s.after_divergence_median_dvx * 1e3:+.1f} | "
+            # "-" where there is nothing to compare: no shared body, or too few after the divergence
+            ks = ", ".join("-" if np.isnan(p) else f"{p:.2f}" for p in s.after_divergence_p)
+            dvx = ", ".join("-" if np.isnan(v) else f"{v * 1e3:+.1f}"
+                            for v in (s.after_divergence_dvx, s.after_divergence_median_dvx))
+            last = "-" if np.isnan(s.last_shared) else f"{s.last_shared:.3f}"
+            lines.append(f"| {c.model} | {s.seed} | {s.shared} | {s.same_compartment} | {last} | {ks} | {dvx} | "
                          f"{s.backward[0]} / {s.backward[1]} | {cpu} |")
     if not comparisons:
         lines.append("\nNo model has finished runs of this case in both folders.")

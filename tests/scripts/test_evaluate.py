@@ -582,6 +582,10 @@ class Compare(unittest.TestCase):
         (s,) = c.per_seed
         # Bodies 1, 2 and 5 share the belt stage; only body 5 ended in the same compartment.
         self.assertEqual((s.seed, s.shared, s.same_compartment, s.cpu), (1, 3, 1, ((10.0, True), (200.0, True))))
+        # Of the shared red bodies (1 and 5) only body 1 is ejected by one run alone, the staged:
+        # one discordant pair, exact McNemar p = 1.
+        self.assertEqual(s.red_only, (1, 0))
+        self.assertAlmostEqual(c.p_paired, 1.0, places=12)
         self.assertAlmostEqual(s.last_shared, self.last_shared, places=12)
 
     def test_command_line(self):
@@ -591,9 +595,10 @@ class Compare(unittest.TestCase):
         with open(os.path.join(self.tmp.name, "compare.md")) as f:
             text = f.read()
         self.assertIn("| idealcv | 1 | 4 of 4, 100.0 % (51.0 .. 100.0) | 1 of 4, 25.0 % (4.6 .. 69.9) | 0.14 |", text)
+        self.assertIn("| 1.00 | 1 / 0 (1.00) |", text)
         # After the divergence the whole run has one body at the belt end (3; 4 never crossed it):
         # too few to compare distributions.
-        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | nan, nan, nan | +nan, +nan | 0 / 1 | 10 / 200 = 0.050 |", text)
+        self.assertIn("| idealcv | 1 | 3 | 1 | 3.500 | -, -, - | -, - | 0 / 1 | 10 / 200 = 0.050 |", text)
 
     def test_the_bodies_after_the_divergence_against_the_exact_two_sample_test(self):
         # Two whole runs of three bodies that share nothing (other belt-end times): the same
