@@ -21,6 +21,13 @@ def save(fig, path):
     plt.close(fig)
 
 
+def box_drawing(values, label):
+    """matplotlib's bxp entry for the paper's box of `values` (scoring.box_stats), labelled by
+    label(box stats)."""
+    s = box_stats(values)
+    return {"label": label(s), "med": s.median, "q1": s.q1, "q3": s.q3, "whislo": s.whisker_low, "whishi": s.whisker_high}
+
+
 def deviation_boxplot(deviations_by_model, path, title):
     """deviations_by_model: {label: Deviations}. Writes a two-panel figure (time, y)."""
     labels = list(deviations_by_model)
@@ -29,10 +36,9 @@ def deviation_boxplot(deviations_by_model, path, title):
         stats = []
         for label in labels:
             values = np.asarray(getattr(deviations_by_model[label], attribute))
-            s = box_stats(values)
-            outside = values[(values < s.whisker_low) | (values > s.whisker_high)]
-            stats.append({"label": f"{label}\nn = {s.n}, {s.outliers} outliers", "med": s.median, "q1": s.q1,
-                          "q3": s.q3, "whislo": s.whisker_low, "whishi": s.whisker_high, "fliers": outside})
+            box = box_drawing(values, lambda s: f"{label}\nn = {s.n}, {s.outliers} outliers")
+            box["fliers"] = values[(values < box["whislo"]) | (values > box["whishi"])]
+            stats.append(box)
         ax.bxp(stats, showfliers=True, flierprops=dict(marker=".", markersize=3, alpha=0.5))
         ax.tick_params(axis="x", labelsize=8)
         ax.axhline(0.0, color="0.6", linewidth=0.8)
@@ -93,11 +99,7 @@ def deviation_series(levels, models, path, title, axis_label=None):
         for row, unit in enumerate(("temporal deviation [ms]", "spatial deviation y [mm]")):
             ax = axes[row][column]
             present = [(text, runs[model][row]) for text, runs in levels if model in runs]
-            stats = []
-            for text, values in present:
-                s = box_stats(values)
-                stats.append({"label": f"{text}\nn {s.n}, {s.outliers} out", "med": s.median, "q1": s.q1,
-                              "q3": s.q3, "whislo": s.whisker_low, "whishi": s.whisker_high})
+            stats = [box_drawing(values, lambda s, text=text: f"{text}\nn {s.n}, {s.outliers} out") for text, values in present]
             if stats:
                 ax.bxp(stats, showfliers=False, boxprops=dict(color=f"C{column}"), medianprops=dict(color="black"))
             ax.tick_params(axis="x", labelsize=7)
