@@ -123,6 +123,33 @@ TEST_CASE("association matches brute force on random crowded scenes", "[associat
   }
 }
 
+TEST_CASE("gating finds exactly the pairs inside the gate, whatever the number of measurements", "[association]") {
+  // A belt-like frame: long across (y), short along (x), with repeated x values (a column of
+  // bodies) and gates of every size; the gated pairs are counted by brute force.
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> x(0.0, 0.1), y(-0.09, 0.09), sigma(0.0002, 0.01);
+  for (const int n : {1, 2, 3, 10, 17, 100, 401, 2000}) {
+    std::vector<Position> measurements;
+    for (int m = 0; m < n; ++m) measurements.emplace_back(m % 7 == 0 ? 0.05 : x(rng), y(rng));
+    std::vector<Innovation> tracks;
+    for (int t = 0; t < 300; ++t) {
+      Innovation s = innovation_at(x(rng), y(rng), 1.0);
+      const double sx = sigma(rng), sy = sigma(rng);
+      s.covariance << sx * sx, 0.3 * sx * sy, 0.3 * sx * sy, sy * sy;
+      s.inverse = s.covariance.inverse();
+      tracks.push_back(s);
+    }
+    GlobalNearestNeighbour gnn;
+    gnn.associate(tracks, measurements);
+    std::size_t inside = 0;
+    for (const Innovation& s : tracks) {
+      for (const Position& z : measurements) inside += s.squared_distance(z) <= gnn.parameters().gate ? 1 : 0;
+    }
+    INFO(n << " measurements");
+    CHECK(gnn.gated_pairs() == inside);
+  }
+}
+
 TEST_CASE("dense and sparse cluster solvers agree on large crowded frames", "[association]") {
   // 400 tracks and 420 measurements in a small square: gates percolate into big clusters.
   std::mt19937_64 rng(5);

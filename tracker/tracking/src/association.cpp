@@ -8,6 +8,15 @@
 
 namespace sorter::tracking {
 
+namespace {
+// Gating sweeps a track's x range when it holds at most sweep_limit measurements, and otherwise
+// searches strips of strip_members each sorted by y (5000 bodies in a 0.1 m window put about
+// 160 in a gate's x range, 200 bodies about 6). A swept measurement costs about a fiftieth of
+// a strip's binary search and sort (callgrind), hence the limit below a strip.
+constexpr int sweep_limit = 32;
+constexpr int strip_members = 64;
+}  // namespace
+
 GlobalNearestNeighbour::GlobalNearestNeighbour(AssociationParameters parameters) : parameters_(parameters) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(parameters_.gate)) throw std::invalid_argument("association gate must be finite and > 0");
@@ -34,22 +43,24 @@ const std::vector<int>& GlobalNearestNeighbour::associate(const std::vector<Inno
   largest_cluster_ = 0;
   if (track_count == 0 || measurement_count == 0) return measurement_of_track_;
 
-  // Gating: measurements sorted by x, each track sweeps its bounding box.
-  by_x_.resize(measurement_count);
-  std::iota(by_x_.begin(), by_x_.end(), 0);
-  std::sort(by_x_.begin(), by_x_.end(), [&](int a, int b) { return measurements[a].x() < measurements[b].x(); });
-  sorted_x_.resize(measurement_count);
-  for (int k = 0; k < measurement_count; ++k) sorted_x_[k] = measurements[by_x_[k]].x();
+  // Gating: each track's pairs in the order of a sweep over the measurements sorted by x (their
+  // rank), whichever way they are found, so that the components, and the assignment's
+  // tie-breaking, do not depend on it.
+  sort_measurements(measurements);
   const double gate = parameters_.gate;
   for (int t = 0; t < track_count; ++t) {
     const Innovation& s = tracks[t];
-    const double half_x = std::sqrt(gate * s.covariance(0, 0));
-    const double half_y = std::sqrt(gate * s.covariance(1, 1));
-    const double x0 = s.predicted.x(), y0 = s.predicted.y();
-    auto k = static_cast<int>(std::lower_bound(sorted_x_.begin(), sorted_x_.end(), x0 - half_x) - sorted_x_.begin());
-    for (; k < measurement_count && sorted_x_[k] <= x0 + half_x; ++k) {
-      const int m = by_x_[k];
-      if (std::fabs(measurements[m].y() - y0) > half_y) continue;
+    const GateBox box{s.predicted.x(), s.predicted.y(), std::sqrt(gate * s.covariance(0, 0)),
+                      std::sqrt(gate * s.covariance(1, 1))};
+    const int lowest = static_cast<int>(std::lower_bound(sorted_x_.begin(), sorted_x_.end(), box.x - box.half_x) -
+                                        sorted_x_.begin());
+    if (lowest + sweep_limit < measurement_count && sorted_x_[lowest + sweep_limit] <= box.x + box.half_x) {
+      gate_in_strips(t, s, box, lowest, measurements);  // a crowded x range
+      continue;
+    }
+    for (int rank = lowest; rank < measurement_count && sorted_x_[rank] <= box.x + box.half_x; ++rank) {
+      const int m = by_x_[rank];
+      if (std::fabs(measurements[m].y() - box.y) > box.half_y) continue;
       const double d2 = s.squared_distance(measurements[m]);
       if (d2 <= gate) edges_.push_back({t, m, d2});
     }
@@ -105,6 +116,58 @@ const std::vector<int>& GlobalNearestNeighbour::associate(const std::vector<Inno
     for (int m : component_measurements_) local_index_[track_count + m] = -1;
   }
   return measurement_of_track_;
+}
+
+void GlobalNearestNeighbour::sort_measurements(const std::vector<Position>& measurements) {
+  const int n = static_cast<int>(measurements.size());
+  by_x_.resize(n);
+  std::iota(by_x_.begin(), by_x_.end(), 0);
+  std::sort(by_x_.begin(), by_x_.end(), [&](int a, int b) { return measurements[a].x() < measurements[b].x(); });
+  sorted_x_.resize(n);
+  for (int k = 0; k < n; ++k) sorted_x_[k] = measurements[by_x_[k]].x();
+  strips_ready_ = false;
+}
+
+// Strips of strip_members consecutive measurements in x, each strip's members sorted by y, so
+// that a track whose x range holds many measurements (a crowded frame across a wide belt)
+// looks only at those inside its box in y (a binary search per strip) instead of at all of them.
+void GlobalNearestNeighbour::index_strips(const std::vector<Position>& measurements) {
+  const int n = static_cast<int>(by_x_.size());
+  rank_by_y_.resize(n);
+  std::iota(rank_by_y_.begin(), rank_by_y_.end(), 0);
+  for (int start = 0; start < n; start += strip_members) {
+    const auto first = rank_by_y_.begin() + start, last = rank_by_y_.begin() + std::min(n, start + strip_members);
+    std::sort(first, last, [&](int a, int b) { return measurements[by_x_[a]].y() < measurements[by_x_[b]].y(); });
+  }
+  y_by_y_.resize(n);
+  for (int i = 0; i < n; ++i) y_by_y_[i] = measurements[by_x_[rank_by_y_[i]]].y();
+  strips_ready_ = true;
+}
+
+// The gated pairs of a track whose box holds more than sweep_limit measurements in x: in each
+// strip the box overlaps, those inside it in y (a binary search a little wider than the box;
+// the box test itself is exact), then put in rank order.
+void GlobalNearestNeighbour::gate_in_strips(int track, const Innovation& s, const GateBox& box, int lowest,
+                                            const std::vector<Position>& measurements) {
+  if (!strips_ready_) index_strips(measurements);
+  const int n = static_cast<int>(sorted_x_.size());
+  const double y_margin = 1e-9 * (1.0 + std::fabs(box.y) + box.half_y);
+  candidates_.clear();
+  for (int start = lowest - lowest % strip_members; start < n && sorted_x_[start] <= box.x + box.half_x;
+       start += strip_members) {
+    const auto first = y_by_y_.begin() + start, last = y_by_y_.begin() + std::min(n, start + strip_members);
+    for (auto y = std::lower_bound(first, last, box.y - box.half_y - y_margin);
+         y != last && *y <= box.y + box.half_y + y_margin; ++y) {
+      const int rank = rank_by_y_[static_cast<std::size_t>(y - y_by_y_.begin())];
+      if (rank < lowest || sorted_x_[rank] > box.x + box.half_x) continue;
+      const int m = by_x_[rank];
+      if (std::fabs(measurements[m].y() - box.y) > box.half_y) continue;
+      const double d2 = s.squared_distance(measurements[m]);
+      if (d2 <= parameters_.gate) candidates_.push_back({rank, d2});
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });
+  for (const Candidate& c : candidates_) edges_.push_back({track, by_x_[c.rank], c.distance});
 }
 
 void GlobalNearestNeighbour::collect_cluster(int first, int last, int track_count) {

@@ -33,8 +33,9 @@ struct AssociationParameters {
 /// goes to the sparse solver instead: rows are tracks, columns are the measurements (cost
 /// d2 - birth_cost, since each used measurement saves its birth) and one miss column per
 /// track (cost miss_cost); the same optimum, in time near-linear in the gated pairs.
-/// Candidates come from a sweep over measurements sorted by x against each track's gate
-/// ellipse's bounding box (half widths sqrt(gate S_xx), sqrt(gate S_yy)).
+/// Candidates are the measurements inside each track's gate ellipse's bounding box (half
+/// widths sqrt(gate S_xx), sqrt(gate S_yy)): a sweep over the measurements sorted by x where
+/// the box's x range holds few, else a binary search in y per strip of them that it overlaps.
 class GlobalNearestNeighbour {
 public:
   explicit GlobalNearestNeighbour(AssociationParameters parameters = {});
@@ -57,6 +58,17 @@ private:
     int measurement;
     double distance;
   };
+  struct Candidate {
+    int rank;  // in by_x_
+    double distance;
+  };
+  void sort_measurements(const std::vector<Position>& measurements);
+  void index_strips(const std::vector<Position>& measurements);
+  struct GateBox {  // a gate ellipse's bounding box
+    double x, y, half_x, half_y;
+  };
+  void gate_in_strips(int track, const Innovation& innovation, const GateBox& box, int lowest,
+                      const std::vector<Position>& measurements);
   int find_root(int node);
   void solve_dense(int first, int last, int track_count);
   void solve_sparse(int first, int last, int track_count);
@@ -67,8 +79,12 @@ private:
   SparseRowAssignmentSolver sparse_solver_;
   SparseRows sparse_;
   std::vector<int> measurement_of_track_, track_of_measurement_;
-  std::vector<int> by_x_;
-  std::vector<double> sorted_x_;
+  std::vector<int> by_x_;             // measurement indices sorted by x
+  std::vector<double> sorted_x_;      // their x
+  std::vector<int> rank_by_y_;        // per strip of by_x_, its ranks (positions in by_x_) sorted by y
+  std::vector<double> y_by_y_;        // their y
+  bool strips_ready_ = false;         // rank_by_y_ and y_by_y_ hold this frame's strips
+  std::vector<Candidate> candidates_;
   std::vector<Edge> edges_;
   std::vector<int> parent_, component_of_root_, edge_start_, edge_order_, cursor_;
   std::vector<int> local_index_, component_tracks_, component_measurements_;
