@@ -72,7 +72,12 @@ const std::vector<Innovation>& TrackManager::predict(double time) {
 void TrackManager::apply(long frame, double time, const std::vector<Measurement>& measurements,
                          const std::vector<int>& measurement_of_track, const std::vector<int>& track_of_measurement,
                          std::vector<Track>& exited) {
-  survivors_.clear();
+  // The tracks kept are compacted in place, in their order: most stay where they are.
+  std::size_t kept = 0;
+  const auto keep = [&](std::size_t t) {
+    if (kept != t) tracks_[kept] = std::move(tracks_[t]);
+    ++kept;
+  };
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     Track& track = tracks_[t];
     const int m = measurement_of_track[t];
@@ -86,7 +91,7 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
       track.vote(measurements[m].color);
       track.remember(time, measurements[m].position);
       if (track.hits >= parameters_.confirm_hits) track.confirmed = true;
-      survivors_.push_back(std::move(track));
+      keep(t);
       continue;
     }
     ++track.consecutive_misses;
@@ -98,8 +103,9 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
       continue;
     }
     const int allowed_misses = track.confirmed ? parameters_.max_misses : 0;
-    if (track.consecutive_misses <= allowed_misses) survivors_.push_back(std::move(track));
+    if (track.consecutive_misses <= allowed_misses) keep(t);
   }
+  tracks_.resize(kept);
 
   const double vx = speed_.guess();
   const double sigma2 = filter_.measurement_sigma() * filter_.measurement_sigma();
@@ -120,9 +126,8 @@ void TrackManager::apply(long frame, double time, const std::vector<Measurement>
     track.confirmed = parameters_.confirm_hits <= 1;
     track.vote(measurements[m].color);
     track.remember(time, measurements[m].position);
-    survivors_.push_back(std::move(track));
+    tracks_.push_back(std::move(track));
   }
-  std::swap(tracks_, survivors_);
 }
 
 }  // namespace sorter::tracking

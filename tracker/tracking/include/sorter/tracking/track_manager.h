@@ -95,7 +95,6 @@ private:
   std::vector<Track> tracks_;
   std::vector<FilterState> predicted_;
   std::vector<Innovation> innovations_;
-  std::vector<Track> survivors_;
   long next_id_ = 0;
 };
 
