@@ -60,9 +60,8 @@ const std::vector<int>& GlobalNearestNeighbour::associate(const std::vector<Inno
     }
     for (int rank = lowest; rank < measurement_count && sorted_x_[rank] <= box.x + box.half_x; ++rank) {
       const int m = by_x_[rank];
-      if (std::fabs(measurements[m].y() - box.y) > box.half_y) continue;
-      const double d2 = s.squared_distance(measurements[m]);
-      if (d2 <= gate) edges_.push_back({t, m, d2});
+      double d2;
+      if (in_gate(s, box, measurements[m], d2)) edges_.push_back({t, m, d2});
     }
   }
   if (edges_.empty()) return measurement_of_track_;
@@ -160,10 +159,8 @@ void GlobalNearestNeighbour::gate_in_strips(int track, const Innovation& s, cons
          y != last && *y <= box.y + box.half_y + y_margin; ++y) {
       const int rank = rank_by_y_[static_cast<std::size_t>(y - y_by_y_.begin())];
       if (rank < lowest || sorted_x_[rank] > box.x + box.half_x) continue;
-      const int m = by_x_[rank];
-      if (std::fabs(measurements[m].y() - box.y) > box.half_y) continue;
-      const double d2 = s.squared_distance(measurements[m]);
-      if (d2 <= parameters_.gate) candidates_.push_back({rank, d2});
+      double d2;
+      if (in_gate(s, box, measurements[by_x_[rank]], d2)) candidates_.push_back({rank, d2});
     }
   }
   std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) { return a.rank < b.rank; });

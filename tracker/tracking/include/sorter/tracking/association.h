@@ -3,6 +3,7 @@
 // frame's measurements to the tracks that minimises the sum of squared Mahalanobis distances.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "sorter/tracking/assignment.h"
@@ -67,6 +68,13 @@ private:
   struct GateBox {  // a gate ellipse's bounding box
     double x, y, half_x, half_y;
   };
+  /// The exact tests of a measurement already within the box's x range: inside it in y, then
+  /// inside the gate ellipse (d2, its squared distance). Inline: it runs for every candidate.
+  bool in_gate(const Innovation& innovation, const GateBox& box, const Position& z, double& d2) const {
+    if (std::fabs(z.y() - box.y) > box.half_y) return false;
+    d2 = innovation.squared_distance(z);
+    return d2 <= parameters_.gate;
+  }
   void gate_in_strips(int track, const Innovation& innovation, const GateBox& box, int lowest,
                       const std::vector<Position>& measurements);
   int find_root(int node);
