@@ -4,14 +4,17 @@ model and seed, read from a results folder as scripts/run-study fills it. A run 
 finish keeps its row, with its status and empty scores: it is listed as missing, never
 averaged in."""
 import csv
+import math
 import os
+from dataclasses import dataclass
 
 import numpy as np
 
+from sorter_cases.catalogue import VARIATIONS, table2_factors
 from sorter_cases.records import read_run_record
 
 from . import scoring
-from .tables import read_table
+from .tables import InputError, read_table
 
 COLUMNS = ("case", "model", "seed", "red_total", "red_ejected_pct", "blue_total", "blue_ejected_pct",
            "time_iqr_ms", "y_iqr_mm", "cpu_s", "shared_cpu_s", "stage", "status", "tracker")
@@ -160,3 +163,133 @@ def write_table(rows, path):
         for row in rows:
             out.writerow([cell(row.get(c), digits.get(c, 0)) for c in COLUMNS])
 
+
+
+# write_table's columns that hold numbers, and of which kind; the rest are text.
+INTEGER_COLUMNS = ("seed", "red_total", "blue_total")
+REAL_COLUMNS = ("red_ejected_pct", "blue_ejected_pct", "time_iqr_ms", "y_iqr_mm", "cpu_s", "shared_cpu_s")
+
+
+def read_rows(path):
+    """The rows of a table written by write_table (docs/results/table2.csv), numbers as numbers
+    and empty numeric cells left out, as study_rows makes them; a bad cell is named by file and
+    line."""
+    rows = []
+    for line in read_table(path, COLUMNS):
+        row = {}
+        for column in COLUMNS:
+            text = line[column]
+            if column not in INTEGER_COLUMNS and column not in REAL_COLUMNS:
+                row[column] = text
+            elif text != "":
+                try:
+                    value = int(text) if column in INTEGER_COLUMNS else float(text)
+                except ValueError:
+                    value = None
+                if value is None or (column in REAL_COLUMNS and not math.isfinite(value)):
+                    kind = "a whole number" if column in INTEGER_COLUMNS else "a finite number"
+                    raise InputError(f"{path}:{line['_line']}: expected {kind} or nothing in column {column}, "
+                                     f"found '{text}'")
+                row[column] = value
+        for column in ("case", "model", "status"):
+            if not row[column]:
+                raise InputError(f"{path}:{line['_line']}: expected a {column}, found an empty cell")
+        if row["model"] not in ACCURACY_NAMES:
+            raise InputError(f"{path}:{line['_line']}: expected model {', '.join(ACCURACY_NAMES)}, "
+                             f"found '{row['model']}'")
+        rows.append(row)
+    return rows
+
+
+def merged_rows(kept, new):
+    """The rows of both tables, a row of `new` replacing the row of `kept` with the same case,
+    model and seed (a study run in parts, on several machines or again), in the order of the
+    catalogue's cases, the models and the seeds."""
+    key = lambda row: (row["case"], row["model"], row["seed"])  # noqa: E731
+    rows = {key(row): row for row in kept}
+    rows.update((key(row), row) for row in new)
+    cases, models = list(VARIATIONS), list(ACCURACY_NAMES)
+    order = lambda k: (cases.index(k[0]) if k[0] in cases else len(cases), k[0], models.index(k[1]), k[2])  # noqa: E731
+    return [rows[k] for k in sorted(rows, key=order)]
+
+
+@dataclass(frozen=True)
+class RowShares:
+    """A finished row's sorting shares, as plots.sorting_bars reads a SortingQuality's."""
+    correctly_ejected: float
+    falsely_ejected: float
+
+
+def sorting_runs(rows):
+    """runs(case) for factor_figures from table rows: {model name: [RowShares per finished
+    seed]}; a row that did not finish (no scores) is left out, never averaged in."""
+    def runs(case):
+        shares = {}
+        for model, name in ACCURACY_NAMES.items():
+            scored = finished_shares(rows, case, model)
+            if scored:
+                shares[name] = [RowShares(red, blue) for _, red, blue in scored]
+        return shares
+    return runs
+
+
+def factor_figures(runs, kind):
+    """[(file name, axis label, [(level text, runs(case))])]: one figure per Table 2 parameter
+    of which two levels or more have runs (runs(case) not empty), as the paper's figures 12 to
+    21; the base case (or the demo) alone when it is in no figure. Files are kind-VARIABLE.png."""
+    figures, shown = [], set()
+    for reduced in (False, True):
+        for variable, label, levels in table2_factors(reduced):
+            present = [(case, text, r) for case, text in levels if (r := runs(case))]
+            if len(present) > 1:
+                prefix = "demo-" if reduced else ""
+                figures.append((f"{kind}-{prefix}{variable}.png", label, [(text, r) for _, text, r in present]))
+                shown.update(case for case, _, _ in present)
+    for case in ("base", "demo"):
+        if case not in shown and runs(case):
+            figures.append((f"{kind}-{case}.png", case, [(case, runs(case))]))
+    return figures
+
+
+def mean_and_sd(values):
+    """'m ± s' (sd over the seeds, n - 1) of one or more shares [%]; one value alone."""
+    return f"{np.mean(values):.1f} ± {np.std(values, ddof=1):.1f}" if len(values) > 1 else f"{values[0]:.1f}"
+
+
+def finished_shares(rows, case, model):
+    """[(seed, red ejected %, blue ejected %)] of the finished rows of one case and model."""
+    return sorted((r["seed"], r["red_ejected_pct"], r["blue_ejected_pct"]) for r in rows
+                  if r["case"] == case and r["model"] == model and r["status"] == "finished"
+                  and "red_ejected_pct" in r and "blue_ejected_pct" in r)
+
+
+def status_table(rows):
+    """Markdown: per Table 2 case the seeds finished and each model's red ejected (mean ± sd
+    over the seeds), with tracking's by-catch; a case without finished rows 'not run yet'."""
+    lines = ["| case | seeds | tracking | line scan | ideal CV | by-catch (tracking) |",
+             "| --- | --- | ---: | ---: | ---: | ---: |"]
+    for case in VARIATIONS:
+        shares = {model: finished_shares(rows, case, model) for model in ACCURACY_NAMES}
+        if not any(shares.values()):
+            lines.append(f"| {case} | - | not run yet | | | |")
+            continue
+        seeds = sorted({seed for runs in shares.values() for seed, _, _ in runs})
+        cells = [mean_and_sd([red for _, red, _ in shares[m]]) if shares[m] else "-" for m in ACCURACY_NAMES]
+        by_catch = f"{np.mean([blue for _, _, blue in shares['tracking']]):.1f}" if shares["tracking"] else "-"
+        lines.append(f"| {case} | {', '.join(map(str, seeds))} | " + " | ".join(cells) + f" | {by_catch} |")
+    return lines
+
+
+def seed_table(rows):
+    """Markdown: one line per case and model with finished rows, each seed's red and blue
+    ejected and the red's mean ± sd."""
+    lines = ["| case | model | seeds | red ejected [%] (mean ± sd) | blue ejected [%] |", "| --- | --- | --- | --- | --- |"]
+    for case in VARIATIONS:
+        for model, name in ACCURACY_NAMES.items():
+            runs = finished_shares(rows, case, model)
+            if runs:
+                seeds, reds, blues = zip(*runs)
+                lines.append(f"| {case} | {name} | {', '.join(map(str, seeds))} | "
+                             f"{', '.join(f'{v:.1f}' for v in reds)} ({mean_and_sd(reds)}) | "
+                             f"{', '.join(f'{v:.1f}' for v in blues)} |")
+    return lines

@@ -527,6 +527,96 @@ class StudyTable(unittest.TestCase):
         self.assertAlmostEqual(rows[0]["y_iqr_mm"], 0.2, places=9)
 
 
+class StudyTableFile(unittest.TestCase):
+    """The committed table read back, merged with a study run in parts, and the paper's sorting
+    figures drawn from it alone."""
+    ROW = dict(red_total=100, blue_total=400, time_iqr_ms=1.5, y_iqr_mm=0.5, cpu_s=90.0, shared_cpu_s=7000.0,
+               stage="staged", status="finished", tracker="")
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.table = os.path.join(self.tmp.name, "table2.csv")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def row(self, case, model, seed, red_pct, blue_pct=5.0, **changes):
+        return dict(self.ROW, case=case, model=model, seed=seed, red_ejected_pct=red_pct, blue_ejected_pct=blue_pct,
+                    **changes)
+
+    def test_rows_read_back_as_written(self):
+        rows = [self.row("base", "tracking", 1, 70.57), dict(case="base", model="linescan", seed=1, status="failed",
+                                                              time_iqr_ms=4.0, stage="staged", tracker="")]
+        study_table.write_table(rows, self.table)
+        self.assertEqual(study_table.read_rows(self.table), rows)
+
+    def test_a_bad_cell_is_named_by_file_and_line(self):
+        study_table.write_table([self.row("base", "tracking", 1, 70.0), self.row("base", "tracking", 2, 71.0)],
+                                self.table)
+        with open(self.table) as f:
+            text = f.read().replace("base,tracking,2,100,", "base,tracking,2,many,")
+        write(self.tmp.name, "table2.csv", text)
+        with self.assertRaises(InputError) as e:
+            study_table.read_rows(self.table)
+        self.assertIn("table2.csv:3: expected a whole number or nothing in column red_total, found 'many'",
+                      str(e.exception))
+        write(self.tmp.name, "table2.csv", text.replace("many", "100").replace("tracking,2", "kalman,2"))
+        with self.assertRaises(InputError) as e:
+            study_table.read_rows(self.table)
+        self.assertIn("table2.csv:3: expected model tracking, linescan, idealcv, found 'kalman'", str(e.exception))
+
+    def test_merge_replaces_the_same_run_and_keeps_the_others_in_the_catalogues_order(self):
+        kept = [self.row("maize", "tracking", 1, 90.0), self.row("base", "tracking", 1, 60.0),
+                self.row("base", "idealcv", 1, 92.0)]
+        new = [self.row("base", "tracking", 1, 70.0), self.row("base", "tracking", 2, 72.0)]
+        merged = study_table.merged_rows(kept, new)
+        self.assertEqual([(r["case"], r["model"], r["seed"], r["red_ejected_pct"]) for r in merged],
+                         [("base", "tracking", 1, 70.0), ("base", "tracking", 2, 72.0), ("base", "idealcv", 1, 92.0),
+                          ("maize", "tracking", 1, 90.0)])
+
+    def test_status_tables_by_hand(self):
+        rows = [self.row("base", "tracking", 1, 60.0, 4.0), self.row("base", "tracking", 2, 70.0, 6.0),
+                self.row("base", "linescan", 1, 40.0), self.row("base", "linescan", 2, 0.0, status="failed")]
+        table = study_table.status_table(rows)
+        # sd of 60 and 70 over n - 1: sqrt(50) = 7.07; the failed seed is missing, not a zero.
+        self.assertEqual(table[2], "| base | 1, 2 | 65.0 ± 7.1 | 40.0 | - | 5.0 |")
+        self.assertEqual(table[3], "| belt-0.45 | - | not run yet | | | |")
+        self.assertEqual(len(table), 2 + 11)
+        self.assertEqual(study_table.seed_table(rows)[2:],
+                         ["| base | tracking | 1, 2 | 60.0, 70.0 (65.0 ± 7.1) | 4.0, 6.0 |",
+                          "| base | line scan | 1 | 40.0 (40.0) | 5.0 |"])
+
+    def test_command_line_merge_and_figures(self):
+        study_table.write_table([self.row("valve-10ms", "tracking", 1, 60.0, 9.0),
+                                 self.row("valve-10ms", "tracking", 2, 0.0, status="failed")], self.table)
+        results = os.path.join(self.tmp.name, "results")  # a results folder with base's tracking seed 1
+        folder = os.path.join(results, "base-tracking", "1")
+        os.makedirs(folder)
+        write(folder, "separation.csv", SEPARATION)
+        with open(os.path.join(folder, "run.json"), "w") as f:
+            json.dump(dict(status="finished", cpu_time_s=10.0), f)
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "table", results, "--cases", "base", "--seeds",
+                            "1", "--out", self.table, "--merge"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("1 runs, 1 finished, 0 missing scores; with the 2 rows it held, 3", r.stdout)
+        rows = study_table.read_rows(self.table)
+        self.assertEqual([(r["case"], r["seed"]) for r in rows], [("base", 1), ("valve-10ms", 1), ("valve-10ms", 2)])
+        # The failed seed is left out of the figure: valve-10ms is one run of 60 % red and 9 % blue.
+        runs = study_table.sorting_runs(rows)
+        self.assertEqual(runs("valve-10ms"), {"tracking": [study_table.RowShares(60.0, 9.0)]})
+        # SEPARATION: red 1 of 2 and blue 1 of 3 ejected, as the table writes them (2 decimals).
+        self.assertEqual(runs("base"), {"tracking": [study_table.RowShares(50.0, 33.33)]})
+        self.assertEqual(runs("maize"), {})
+        out = os.path.join(self.tmp.name, "figures")
+        r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "figures", self.table, "--out", out,
+                            "--prefix", "full-"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("full-sorting-valve_duration.png (and .svg): 5 ms, 10 ms", r.stdout)
+        with open(os.path.join(out, "full-sorting-valve_duration.svg")) as f:
+            svg = f.read()
+        self.assertIn("one seed: each bar is one run", svg)
+        self.assertEqual(sorted(os.listdir(out)), ["full-sorting-valve_duration.png", "full-sorting-valve_duration.svg"])
+
 CROSSING_HEADER = "id,clump,type,color,dim,plane,direction,t,x,y,z,vx,vy,vz\n"
 
 

@@ -328,6 +328,8 @@ class RunStudy(unittest.TestCase):
             os.makedirs(folder)
             with open(os.path.join(folder, "separation.csv"), "w") as f:
                 f.write("id,color,compartment\n" + "".join(f"{i},1,{c}\n" for i, c in enumerate(rows)))
+            with open(os.path.join(folder, "run.json"), "w") as f:  # the figures show finished runs only
+                json.dump(dict(status="finished", cpu_time_s=1.0), f)
         with tempfile.TemporaryDirectory() as results:
             sorting_run(results, "demo", 1, ["reject", "accept"])
             r = run("demo", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
