@@ -7,6 +7,8 @@ the table lists each column's base value in its middle row, the only reading tha
 text: peppercorns are the base material (section 3.2) and 200 Hz is the frame rate of the
 real table-sort setup (section 4.6); the rows are otherwise unsorted: 0.45, 0.30, 0.6 m).
 """
+import math
+
 from .materials import TABLE1
 
 BASE = dict(material="peppercorns", belt_length=0.30, valve_duration=0.005,
@@ -48,6 +50,8 @@ def case_settings(name):
     if name in VARIATIONS:
         v = dict(BASE, **VARIATIONS[name])
         return v, {}, True
+    if name == RECORDING:
+        return dict(BASE, **recording_settings()), {}, True
     if name == "demo":
         return dict(BASE, **DEMO), dict(DEMO_GEOMETRY), True
     if name.startswith("demo-") and name[5:] in VARIATIONS and name != "demo-base":
@@ -168,9 +172,10 @@ def fork_home(variables, geometry, separation):
     """(case, window length) of the first named case whose fork serves a run with these
     settings, or None: the same fork_shared settings, and a camera window at least as long
     (a state with every sphere upstream of a window is upstream of any shorter one). Table
-    2's valve, frame-rate and 0.05 m window variations thus share the base case's fork, the
-    reduced study's share the demo's."""
-    for name in list(VARIATIONS) + reduced_cases():
+    2's camera and valve variations and the base case thus share the fork of the recording
+    that serves them all (RECORDING, whose window is the longest), the reduced study's the
+    demo's."""
+    for name in [RECORDING] + list(VARIATIONS) + reduced_cases():
         theirs, their_geometry, their_separation = case_settings(name)
         keys = [k for k in set(theirs) | set(variables) if fork_shared(k) and k not in PACKING_VARIABLES]
         if (their_geometry == geometry and their_separation == separation
@@ -190,6 +195,21 @@ def home_case(name):
 # acts on nothing: the recording of a shorter window, or of a frame rate dividing the recorded
 # one, is a crop of it (scripts/crop-frames), byte for byte, when the flow is the same run.
 CROP_VARIABLES = ("valve_duration", "window_length", "frame_rate")
+
+# One ground truth per packing can serve every Table 2 case that differs from the base case in
+# CROP_VARIABLES alone: recorded with their longest window and a frame rate that each of
+# theirs divides. scripts/run-study records it where its cases would need more than one
+# recording of their own (0.15 m and 300 Hz together); it is sorted by no model.
+RECORDING = "base-recording"
+
+
+def recording_settings():
+    """The in.sorter variables RECORDING changes from the base case: the longest window of the
+    cases it serves and the least common multiple of their frame rates (100, 200, 300 Hz:
+    600 Hz)."""
+    served = [dict(BASE, **changed) for changed in VARIATIONS.values() if set(changed) <= set(CROP_VARIABLES)]
+    return dict(window_length=max(v["window_length"] for v in served),
+                frame_rate=math.lcm(*(int(v["frame_rate"]) for v in served)))
 
 
 def divides(rate, recorded_rate, tolerance=1e-9):
@@ -217,5 +237,5 @@ def ground_truth_source(name, candidates, forked):
 
 
 def case_names():
-    return (list(VARIATIONS) + reduced_cases() + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
+    return (list(VARIATIONS) + [RECORDING] + reduced_cases() + [f"massflow-{a}" for a in MASSFLOW_AMPLITUDES]
             + ["preliminary-<L>-<material>"])

@@ -23,16 +23,26 @@ def home_of(case, **overrides):
 
 
 class ForkHome(unittest.TestCase):
-    def test_table_2_variations_after_the_window_share_the_base_fork(self):
+    def test_table_2_variations_after_the_window_share_the_recordings_fork(self):
         # Valve opening and frame rate act only once a body is in the window; a state with
-        # every sphere upstream of the 0.10 m window is upstream of the 0.05 m one too.
-        for case in ("base", "valve-2.5ms", "valve-10ms", "rate-100", "rate-300", "window-0.05"):
-            self.assertEqual(home_of(case), ("base", 0.10), case)
+        # every sphere upstream of the 0.15 m window is upstream of the 0.10 and 0.05 m ones too.
+        for case in ("base", "valve-2.5ms", "valve-10ms", "rate-100", "rate-300", "window-0.05", "window-0.15",
+                     "base-recording"):
+            self.assertEqual(home_of(case), ("base-recording", 0.15), case)
+
+    def test_the_recording_serves_every_camera_and_valve_case(self):
+        # The longest window of those cases and the least common multiple of 100, 200 and 300 Hz.
+        variables, geometry, separation = case_settings("base-recording")
+        self.assertEqual((variables["window_length"], variables["frame_rate"]), (0.15, 600))
+        self.assertEqual(dict(variables, window_length=0.10, frame_rate=200), case_settings("base")[0])
+        for case in ("base", "valve-2.5ms", "valve-10ms", "window-0.05", "window-0.15", "rate-100", "rate-300"):
+            self.assertEqual(ground_truth_source(case, ["base-recording"], forked=True), "base-recording", case)
+        for case in ("belt-0.45", "belt-0.60", "maize", "coffee", "demo"):
+            self.assertIsNone(ground_truth_source(case, ["base-recording"], forked=True), case)
 
     def test_variations_before_the_window_have_their_own(self):
-        for case in ("belt-0.45", "belt-0.60", "maize", "coffee", "window-0.15"):
+        for case in ("belt-0.45", "belt-0.60", "maize", "coffee"):
             self.assertEqual(home_of(case)[0], case)
-        self.assertEqual(home_of("window-0.15")[1], 0.15)
 
     def test_the_reduced_study_shares_the_demo_fork_despite_its_longer_t_end(self):
         for case in ("demo", "demo-valve-10ms", "demo-rate-300", "demo-window-0.05"):
@@ -41,10 +51,10 @@ class ForkHome(unittest.TestCase):
 
     def test_overrides_compare_as_settings(self):
         # --var values are strings: "0.10" is the base window, "0.0050" its valve time.
-        self.assertEqual(home_of("valve-10ms", window_length="0.10", valve_duration="0.0050"), ("base", 0.10))
-        self.assertEqual(home_of("base", window_length="0.12"), ("window-0.15", 0.15))
-        # The camera's centroid error acts from the window on: the base fork serves it.
-        self.assertEqual(home_of("base", camera_noise="0.0003", camera_noise_seed="2"), ("base", 0.10))
+        self.assertEqual(home_of("valve-10ms", window_length="0.10", valve_duration="0.0050"), ("base-recording", 0.15))
+        self.assertEqual(home_of("base", window_length="0.12"), ("base-recording", 0.15))
+        # The camera's centroid error acts from the window on: the recording's fork serves it.
+        self.assertEqual(home_of("base", camera_noise="0.0003", camera_noise_seed="2"), ("base-recording", 0.15))
         # A feeder amplitude or batch no named case has: no named home (the run's own case).
         self.assertIsNone(home_of("base", amplitude="0.0003"))
         self.assertIsNone(home_of("base", batch_mass="0.01"))
@@ -75,9 +85,11 @@ class GroundTruthSource(unittest.TestCase):
         self.assertIsNone(ground_truth_source("demo-valve-10ms", ["demo"], forked=True))
 
     def test_the_same_start(self):
-        # window-0.15 continues a fork of its own, base the base fork; from t = 0 both are one flow.
-        self.assertIsNone(ground_truth_source("base", ["window-0.15"], forked=True))
-        self.assertEqual(ground_truth_source("base", ["window-0.15"], forked=False), "window-0.15")
+        # belt-0.45 continues a fork of its own, which its shorter window shares; from t = 0 the
+        # demo's variations are one flow, but each longer window has its own fork.
+        self.assertEqual(ground_truth_source("window-0.05", ["window-0.15"], forked=True), "window-0.15")
+        self.assertIsNone(ground_truth_source("demo", ["demo-window-0.15"], forked=True))
+        self.assertIsNone(ground_truth_source("demo-window-0.05", ["demo-window-0.15"], forked=True))
 
 
 class RunCaseForkFolder(unittest.TestCase):
@@ -88,11 +100,12 @@ class RunCaseForkFolder(unittest.TestCase):
                            capture_output=True, text=True, check=True)
         return r.stdout.strip().rsplit(" ", 1)[-1]
 
-    def test_variations_after_the_window_continue_from_the_base_fork(self):
+    def test_variations_after_the_window_continue_from_the_recordings_fork(self):
         with tempfile.TemporaryDirectory() as results:
-            for case in ("valve-10ms", "rate-100", "window-0.05"):
-                self.assertEqual(self.fork_of(case, results), os.path.join(results, "base-fork", "2"), case)
-            self.assertEqual(self.fork_of("window-0.15", results), os.path.join(results, "window-0.15-fork", "2"))
+            for case in ("base", "valve-10ms", "rate-100", "window-0.05", "window-0.15", "base-recording"):
+                self.assertEqual(self.fork_of(case, results), os.path.join(results, "base-recording-fork", "2"), case)
+            self.assertEqual(self.fork_of("maize", results), os.path.join(results, "maize-fork", "2"))
+            self.assertEqual(self.fork_of("demo", results), os.path.join(results, "demo-fork", "2"))
 
 
 class Hooks(unittest.TestCase):

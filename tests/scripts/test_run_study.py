@@ -63,11 +63,13 @@ class RunStudy(unittest.TestCase):
         lines = r.stdout.splitlines()
         recorded = {line.split("run-case ")[1].split()[0] for line in lines if line.endswith("--model none")}
         cropped = {line.split("/r/")[3].split("/")[0] for line in lines if "crop-frames" in line}
-        # The valve openings, the 0.05 m window and 100 Hz are the base case's ground truth, cropped.
-        self.assertEqual(cropped, {"valve-2.5ms", "valve-10ms", "window-0.05", "rate-100"})
-        self.assertEqual(recorded, {"base", "belt-0.45", "belt-0.60", "maize", "coffee", "window-0.15", "rate-300"})
-        self.assertEqual(sum(line.endswith("--model none") for line in lines), 7 * 3)
-        self.assertEqual(sum("crop-frames" in line for line in lines), 4 * 3)
+        # The base case, the valve openings, the windows and the frame rates are crops of one
+        # recording per packing (0.15 m, 600 Hz); the belts and the materials record their own.
+        self.assertEqual(cropped, {"base", "valve-2.5ms", "valve-10ms", "window-0.05", "window-0.15", "rate-100",
+                                   "rate-300"})
+        self.assertEqual(recorded, {"base-recording", "belt-0.45", "belt-0.60", "maize", "coffee"})
+        self.assertEqual(sum(line.endswith("--model none") for line in lines), 5 * 3)
+        self.assertEqual(sum("crop-frames" in line for line in lines), 7 * 3)
         self.assertEqual(sum("--model tracking" in line for line in lines), 11 * 3)
 
     def test_a_crop_is_scored_on_the_source_crossings_and_sorts_after_it(self):
@@ -94,10 +96,19 @@ class RunStudy(unittest.TestCase):
         # Alone, or without forks against a longer window, a case records what it needs.
         r = run("rate-100", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
         self.assertIn("run-case rate-100 --seed 1 --results /r --fork" + TRUTH, r.stdout)
+        # The longer window records for the shorter one: both continue the recording's fork.
         r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
-        self.assertIn("run-case base --seed 1 --results /r --fork" + TRUTH, r.stdout)   # another fork
-        r = run("base", "window-0.15", "--seeds", "1", "--models", "tracking", "--no-fork", "--dry-run", "--results", "/r")
         self.assertIn("crop-frames /r/window-0.15/1/frames /r/window-0.15/1/truth.csv /r/base/1 --x-min -0.1", r.stdout)
+        self.assertNotIn("base-recording", r.stdout)
+        # Two that no one of them serves (0.15 m and 300 Hz): the recording records for all three.
+        r = run("base", "window-0.15", "rate-300", "--seeds", "1", "--models", "tracking", "--dry-run", "--results", "/r")
+        lines = r.stdout.splitlines()
+        self.assertTrue(lines[0].endswith("run-case base-recording --seed 1 --results /r --fork" + TRUTH))
+        self.assertEqual(sum(line.endswith(TRUTH) for line in lines), 1)
+        for case, window, rate in (("base", "0.1", "200"), ("window-0.15", "0.15", "200"), ("rate-300", "0.1", "300")):
+            self.assertIn(f"crop-frames /r/base-recording/1/frames /r/base-recording/1/truth.csv /r/{case}/1 "
+                          f"--x-min -{window} --rate {rate} --replace", r.stdout)
+        self.assertNotIn("run-case base-recording --seed 1 --results /r --fork --model", r.stdout)  # sorted by nobody
 
     def test_bad_input_is_refused_before_anything_runs(self):
         r = run("nonsense", "--dry-run")
@@ -238,13 +249,13 @@ class RunStudy(unittest.TestCase):
 
     def test_summary_lists_a_shared_fork_once(self):
         with tempfile.TemporaryDirectory() as results:
-            fork = os.path.join(results, "base-fork", "1")
+            fork = os.path.join(results, "base-recording-fork", "1")
             os.makedirs(fork)
             with open(os.path.join(fork, "run.json"), "w") as f:
                 json.dump({"status": "finished", "wall_time_s": 9.0, "cpu_time_s": 8.0, "returncode": 0}, f)
             r = run("valve-2.5ms", "rate-100", "--seeds", "1", "--models", "tracking", "--results", results, "--summary")
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertEqual(r.stdout.count("| base-fork | 1 | finished | 9.0 | 8.0 |"), 1)
+            self.assertEqual(r.stdout.count("| base-recording-fork | 1 | finished | 9.0 | 8.0 |"), 1)
             self.assertNotIn("valve-2.5ms-fork", r.stdout)
 
     def test_summary_sums_the_cpu_time_by_stage(self):
