@@ -114,10 +114,19 @@ class RunStudy(unittest.TestCase):
         r = run("nonsense", "--dry-run")
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("unknown case nonsense", r.stderr)
-        r = run("base", "--seeds", "0", "--dry-run")
-        self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
+        for seeds in ("0", "3-2", "x", "1-"):
+            r = run("base", "--seeds", seeds, "--dry-run")
+            self.assertNotEqual(r.returncode, 0, seeds)
+            self.assertIn("--seeds expects N or A-B with whole numbers 1 <= A <= B", r.stderr)
         r = run("base", "--np", "0", "--dry-run")
-        self.assertIn("--seeds, --jobs and --np expect a whole number >= 1", r.stderr)
+        self.assertIn("--jobs and --np a whole number >= 1", r.stderr)
+
+    def test_a_range_of_seeds_runs_those_packings_only(self):
+        # A study split over two sessions: seeds 1 and 2, then 3 (their tables joined by --merge).
+        r = run("maize", "--seeds", "3-3", "--models", "tracking", "--dry-run", "--results", "/r")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual([line.split("--seed ")[1].split()[0] for line in r.stdout.splitlines() if "run-case" in line],
+                         ["3", "3"])
 
     def test_slurm_jobs_hold_the_chains_and_queue_crops_after_their_sources(self):
         with tempfile.TemporaryDirectory() as tmp:
