@@ -88,6 +88,19 @@ def sorting_bars(levels, models, path, title, axis_label=None):
     save(fig, path)
 
 
+def sorting_figures(figures, models, directory, prefix=""):
+    """Draws study_table.factor_figures' sorting figures into directory (prefix before each
+    file's name) with sorting_bars; returns [(file path, title, level texts)]."""
+    drawn = []
+    for name, label, levels in figures:
+        several = len(levels) > 1
+        title = f"sorting over the {label}" if several else f"sorting, {label} case"
+        path = os.path.join(directory, prefix + name)
+        sorting_bars(levels, models(levels), path, title, label if several else None)
+        drawn.append((path, title, [text for text, _ in levels]))
+    return drawn
+
+
 def deviation_series(levels, models, path, title, axis_label=None):
     """The paper's figures 12 and 13 over one parameter: the deviations at the jets in time
     (top row) and across the belt (bottom row), one column per prediction model (each on its

@@ -18,6 +18,9 @@ from .tables import InputError, read_table
 
 COLUMNS = ("case", "model", "seed", "red_total", "red_ejected_pct", "blue_total", "blue_ejected_pct",
            "time_iqr_ms", "y_iqr_mm", "cpu_s", "shared_cpu_s", "stage", "status", "tracker")
+# The columns that hold numbers: whole ones, and real ones with the decimals write_table gives them.
+INTEGER_COLUMNS = ("seed", "red_total", "blue_total")
+REAL_DIGITS = dict(red_ejected_pct=2, blue_ejected_pct=2, time_iqr_ms=4, y_iqr_mm=4, cpu_s=1, shared_cpu_s=1)
 # The sorting models and their names in the accuracy records (deviations.csv).
 ACCURACY_NAMES = {"tracking": "tracking", "linescan": "line scan", "idealcv": "ideal CV"}
 
@@ -155,19 +158,14 @@ def write_table(rows, path):
     """Writes the rows as CSV (COLUMNS; empty cells where a value is unknown)."""
     def cell(value, digits):
         return "" if value is None else f"{value:.{digits}f}" if isinstance(value, float) else str(value)
-    digits = dict(red_ejected_pct=2, blue_ejected_pct=2, time_iqr_ms=4, y_iqr_mm=4, cpu_s=1, shared_cpu_s=1)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w", newline="") as f:
         out = csv.writer(f, lineterminator="\n")
         out.writerow(COLUMNS)
         for row in rows:
-            out.writerow([cell(row.get(c), digits.get(c, 0)) for c in COLUMNS])
+            out.writerow([cell(row.get(c), REAL_DIGITS.get(c, 0)) for c in COLUMNS])
 
 
-
-# write_table's columns that hold numbers, and of which kind; the rest are text.
-INTEGER_COLUMNS = ("seed", "red_total", "blue_total")
-REAL_COLUMNS = ("red_ejected_pct", "blue_ejected_pct", "time_iqr_ms", "y_iqr_mm", "cpu_s", "shared_cpu_s")
 
 
 def read_rows(path):
@@ -179,14 +177,14 @@ def read_rows(path):
         row = {}
         for column in COLUMNS:
             text = line[column]
-            if column not in INTEGER_COLUMNS and column not in REAL_COLUMNS:
+            if column not in INTEGER_COLUMNS and column not in REAL_DIGITS:
                 row[column] = text
             elif text != "":
                 try:
                     value = int(text) if column in INTEGER_COLUMNS else float(text)
                 except ValueError:
                     value = None
-                if value is None or (column in REAL_COLUMNS and not math.isfinite(value)):
+                if value is None or (column in REAL_DIGITS and not math.isfinite(value)):
                     kind = "a whole number" if column in INTEGER_COLUMNS else "a finite number"
                     raise InputError(f"{path}:{line['_line']}: expected {kind} or nothing in column {column}, "
                                      f"found '{text}'")
