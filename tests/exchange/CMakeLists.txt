@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 sorter_add_catch_test(exchange_tests
-  SOURCES test_frame_file.cpp test_nozzle_file.cpp test_exchange_directory.cpp
+  SOURCES test_text_format.cpp test_frame_file.cpp test_nozzle_file.cpp test_exchange_directory.cpp
   LIBS sorter::exchange)
 
 # Two processes in lock-step over 10,000 frames: no torn, missed or repeated read.

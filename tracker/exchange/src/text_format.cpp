@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace sorter::exchange {
 
@@ -16,6 +17,48 @@ std::string quoted(std::string_view text) {
   if (text.size() > shown) out += "...";
   out += "'";
   return out;
+}
+
+// The spellings the frame and command files write (-0.0834427, 5.095000000, 12) have at
+// most 15 digits and no exponent: their digits are an integer m < 10^15 < 2^53 and their value
+// m / 10^k with k <= 15, both exact doubles, so one IEEE division rounds it correctly (Clinger's
+// fast path) and gives the bits from_chars gives, at a fraction of its cost. Anything else, and
+// every malformed field, goes to from_chars, which decides.
+bool parse_plain_decimal(const char* first, const char* last, double& value) {
+  constexpr std::ptrdiff_t max_exact_digits = 15;
+  constexpr double powers_of_ten[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const bool negative = first != last && *first == '-';
+  const char* p = negative ? first + 1 : first;
+  std::uint64_t digits = 0;  // wraps beyond 19 digits, refused below before it is used
+  const auto read_digits = [&] {
+    const char* const start = p;
+    for (unsigned d; p != last && (d = static_cast<unsigned>(*p) - '0') <= 9; ++p) digits = digits * 10 + d;
+    return p - start;
+  };
+  std::ptrdiff_t count = read_digits();
+  if (count == 0) return false;
+  std::ptrdiff_t decimals = 0;
+  if (p != last && *p == '.') {
+    ++p;
+    decimals = read_digits();
+    if (decimals == 0) return false;
+    count += decimals;
+  }
+  if (p != last || count > max_exact_digits) return false;
+  const double magnitude = static_cast<double>(digits) / powers_of_ten[decimals];
+  value = negative ? -magnitude : magnitude;
+  return true;
+}
+
+// A field as a double: true when all of it is one number (a leading '+' allowed).
+bool parse_double(std::string_view field, double& value) {
+  const char* first = field.data();
+  const char* const last = field.data() + field.size();
+  if (parse_plain_decimal(first, last, value)) return true;
+  if (first != last && *first == '+') ++first;  // from_chars rejects a leading '+'
+  const auto [end, error] = std::from_chars(first, last, value);
+  return error == std::errc() && end == last;
 }
 
 }  // namespace
@@ -84,11 +127,7 @@ void LineReader::fail(const std::string& message) const { throw FormatError(sour
 
 double LineReader::finite_number(std::string_view field, const char* what) const {
   double value = 0.0;
-  const char* first = field.data();
-  const char* last = field.data() + field.size();
-  if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
-  const auto [end, error] = std::from_chars(first, last, value);
-  if (error != std::errc() || end != last || !std::isfinite(value)) {
+  if (!parse_double(field, value) || !std::isfinite(value)) {
     fail(std::string("expected ") + what + " (a finite number), found " + quoted(field));
   }
   return value;
@@ -100,11 +139,7 @@ double LineReader::number_in_range(std::string_view field, const char* what, dou
          short_number(max) + "), found " + quoted(field));
   };
   double value = 0.0;
-  const char* first = field.data();
-  const char* last = field.data() + field.size();
-  if (!field.empty() && *first == '+') ++first;  // from_chars rejects a leading '+'
-  const auto [end, error] = std::from_chars(first, last, value);
-  if (error != std::errc() || end != last || !(value >= min && value <= max)) refuse();  // NaN fails too
+  if (!parse_double(field, value) || !(value >= min && value <= max)) refuse();  // NaN fails too
   return value;
 }
 
