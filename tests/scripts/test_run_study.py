@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """scripts/run-study: the chain of runs per case and seed, and its refusal of bad input."""
+import importlib.machinery
+import importlib.util
 import json
 import os
 import shlex
@@ -17,6 +19,13 @@ from sorter_cases.programs import project_program  # noqa: E402
 TRACKER = project_program("sorter-tracker")  # what run-study calls the tracker here
 # A ground truth is continued if it ran before (kept or resumed), with a checkpoint every 0.5 s.
 TRUTH = " --continue --var checkpoint_every 0.5 --model none"
+
+
+def load_run_study():
+    loader = importlib.machinery.SourceFileLoader("run_study", STUDY)
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader("run_study", loader))
+    loader.exec_module(module)
+    return module
 
 
 def run(*args):
@@ -425,6 +434,33 @@ class RunStudy(unittest.TestCase):
             r = run("maize", "--var", *bad, "--dry-run")
             self.assertNotEqual(r.returncode, 0)
             self.assertIn(expected, r.stderr)
+
+
+class TimeLeft(unittest.TestCase):
+    """The estimate of the time left, against schedules worked out by hand."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.progress = staticmethod(load_run_study().chain_progress)
+
+    def test_chains_that_ran_as_long_as_the_finished_one_are_nearly_done(self):
+        # One chain of 3600 s done, two started with it still going (3500 s in): 100 s left,
+        # not the 1.4 h of three chains' worth that the count alone would give.
+        text = self.progress([("maize", 1, None, 3600.0)], 3, 2, running=[3500.0, 3500.0])
+        self.assertIn("1 of 3 chains done, 2 running; about 0.0 h left", text)
+
+    def test_chains_not_started_follow_on_the_first_free_job(self):
+        # mean 3600 s; running 1800 s in (free at 1800) and 0 s in (free at 3600); 3 to start:
+        # 1800 -> 5400, 3600 -> 7200, 5400 -> 9000 s: 2.5 h.
+        text = self.progress([("a", 1, None, 3600.0)], 6, 2, running=[1800.0, 0.0])
+        self.assertIn("1 of 6 chains done, 2 running; about 2.5 h left", text)
+
+    def test_a_chain_past_the_mean_counts_as_free(self):
+        text = self.progress([("a", 1, None, 600.0), ("a", 2, "failed", 600.0)], 4, 2, running=[5000.0])
+        self.assertIn("2 of 4 chains done (1 failed), 1 running; about 0.2 h left", text)  # 600 s on a free job
+
+    def test_nothing_left_says_so_without_an_estimate(self):
+        self.assertEqual(self.progress([("a", 1, None, 60.0)], 1, 2), "run-study: 1 of 1 chains done")
 
 
 if __name__ == "__main__":
