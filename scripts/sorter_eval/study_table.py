@@ -166,8 +166,6 @@ def write_table(rows, path):
             out.writerow([cell(row.get(c), REAL_DIGITS.get(c, 0)) for c in COLUMNS])
 
 
-
-
 def read_rows(path):
     """The rows of a table written by write_table (docs/results/table2.csv), numbers as numbers
     and empty numeric cells left out, as study_rows makes them; a bad cell is named by file and
