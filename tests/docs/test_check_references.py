@@ -12,6 +12,7 @@ CHECKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "check-refere
 DESIGN_SECTION = "DES" + "IGN §5"
 TEAM = "tea" + "m/"
 SHARED = "../" + "shared"
+MACHINE = "/wo" + "rk/"
 JET_NOTE = TEAM + "JET_FIELD_" + "FORMAT.md"
 DOCS = "do" + "cs/"
 NOTE = "no" + "tes/liggghts-multisphere.md"
@@ -62,6 +63,8 @@ class CheckReferences(unittest.TestCase):
         self.assert_reported({"tools/b.py": "# see %s\n" % JET_NOTE}, "tools/b.py:1: '%s' points outside" % TEAM)
         self.assert_reported({"tools/c.py": "# %s/x.md\n" % SHARED}, "tools/c.py:1: '%s' points outside" % SHARED)
         self.assert_reported({"tools/d.py": "# %s\n" % NOTE}, "tools/d.py:1: mentions %s, which does not exist" % NOTE)
+        self.assert_reported({DOCS + "runs.md": "    scripts/run-study base --results %sruns/x\n" % MACHINE},
+                             DOCS + "runs.md:1: '%s' points at a folder of the development machine" % MACHINE)
 
     def test_a_broken_markdown_link_fails(self):
         self.assert_reported({EXTRA: "Intro.\n[gone](missing.md)\n"},

@@ -18,7 +18,7 @@ from sorter_cases.variables import NUMERIC, SET_BY_RUN_CASE, script_variables, v
 def home_of(case, **overrides):
     """fork_home of a case's run as run-case asks it: with the packing's seeds and input folder."""
     variables, geometry, separation = case_settings(case)
-    variables.update(seed=15485917, dist_seed=32452883, case_dir="/work/cases/sorter", **overrides)
+    variables.update(seed=15485917, dist_seed=32452883, case_dir="/repo/cases/sorter", **overrides)
     return fork_home(variables, geometry, separation)
 
 
