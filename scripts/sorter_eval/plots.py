@@ -49,15 +49,24 @@ def deviation_boxplot(deviations_by_model, path, title):
     save(fig, path)
 
 
+def bars_title(title, levels, models):
+    """The title of sorting_bars: what a bar is, with the number of seeds behind the bars (a
+    range where some level or model has fewer)."""
+    counts = [len(runs[model]) for _, runs in levels for model in models if runs.get(model)]
+    fewest, most = min(counts, default=0), max(counts, default=0)
+    if most <= 1:
+        return title + " (one seed: each bar is one run)"
+    seeds = f"{most}" if fewest == most else f"{fewest} to {most}"
+    return title + f" (bars: mean over {seeds} seeds, error bars: sd, dots: seeds)"
+
+
 def sorting_bars(levels, models, path, title, axis_label=None):
     """The paper's figures 14 to 21: correctly and falsely ejected shares per sorting model
     over the levels of one parameter. levels: [(level text, {model: [SortingQuality, one per
     seed]})]; a bar is the mean over the seeds, its error bar their standard deviation (as in
     the paper's Fig. 11), each seed a dot; the title says which of these the figure holds.
     Writes a two-panel figure."""
-    seeds = max(len(runs.get(model, [])) for _, runs in levels for model in models)
-    title += (f" (bars: mean over {seeds} seeds, error bars: sd, dots: seeds)" if seeds > 1
-              else " (one seed: each bar is one run)")
+    title = bars_title(title, levels, models)
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     width = 0.8 / len(models)
     for ax, share, unit in ((axes[0], "correctly_ejected", "correctly ejected [%]"),

@@ -15,6 +15,7 @@ sys.path.insert(0, os.path.join(TOP, "scripts"))
 from sorter_eval import compare  # noqa: E402
 from sorter_eval import cost  # noqa: E402
 from sorter_eval import errors  # noqa: E402
+from sorter_eval import plots  # noqa: E402
 from sorter_eval import scoring  # noqa: E402
 from sorter_eval import study_table  # noqa: E402
 from sorter_eval import window  # noqa: E402
@@ -448,6 +449,19 @@ class WindowMotion(unittest.TestCase):
         r = subprocess.run([os.path.join(TOP, "scripts", "evaluate"), "window", missing], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("none.csv: cannot open", r.stderr)
+
+
+class SortingFigureTitle(unittest.TestCase):
+    """What a bar of the sorting figures stands for, said with the seeds behind the bars."""
+    def test_the_title_gives_the_range_of_seeds_when_levels_differ(self):
+        three, two = [object()] * 3, [object()] * 2
+        levels = [("200 Hz", {"tracking": three, "line scan": three}), ("300 Hz", {"tracking": two})]
+        self.assertEqual(plots.bars_title("T", levels, ["tracking", "line scan"]),
+                         "T (bars: mean over 2 to 3 seeds, error bars: sd, dots: seeds)")
+        self.assertEqual(plots.bars_title("T", levels[:1], ["tracking"]),
+                         "T (bars: mean over 3 seeds, error bars: sd, dots: seeds)")
+        self.assertEqual(plots.bars_title("T", [("a", {"tracking": [object()]})], ["tracking"]),
+                         "T (one seed: each bar is one run)")
 
 
 class StudyTable(unittest.TestCase):
