@@ -80,7 +80,11 @@ FixSorterCamera::FixSorterCamera(LAMMPS *instance, int narg, char **arg)
 
 FixSorterCamera::~FixSorterCamera() {
   forget_records(this);
-  if (comm->me != 0 || !prepared_) return;  // no run, no exchange to end
+  // At the end of the input LIGGGHTS 3.8 deletes comm (and update, neighbor, force) before the
+  // fixes: a destructor asks MPI for the rank.
+  int rank = 0;
+  MPI_Comm_rank(world, &rank);
+  if (rank != 0 || !prepared_) return;  // no run, no exchange to end
   try {
     exchange::ExchangeDirectory(directory_).write_end();
   } catch (const std::exception &e) {
