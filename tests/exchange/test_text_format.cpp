@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <clocale>
 #include <cmath>
@@ -46,16 +47,19 @@ TEST_CASE("plain decimals read to the correctly rounded double, bit for bit", "[
   std::setlocale(LC_NUMERIC, "C");
   const LineReader reader("", "T");
   std::mt19937_64 random(20261218);
-  long compared = 0;
+  long within_fast_path = 0;  // fields of at most 15 digits, no '+': the exact division's domain
   for (int i = 0; i < 200000; ++i) {
     const std::string field = random_decimal(random);
     double expected = 0.0;
     REQUIRE(strtod_reads(field, expected));
     const double read = reader.finite_number(field, "x");
     if (!same_bits(read, expected)) FAIL(field << ": read " << read << ", strtod " << expected);
-    ++compared;
+    const auto digits = std::count_if(field.begin(), field.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (digits <= 15 && field[0] != '+') ++within_fast_path;
   }
-  CHECK(compared == 200000);
+  // Both paths must be exercised: the fast one on a good share of the fields, from_chars on the rest.
+  CHECK(within_fast_path > 20000);
+  CHECK(within_fast_path < 180000);
 }
 
 TEST_CASE("the spellings the exchange files write read exactly", "[text]") {
