@@ -40,3 +40,34 @@ def run_status(run_dir):
     """running, finished, failed, interrupted, or "no record"."""
     record = read_run_record(run_dir)
     return record["status"] if record else "no record"
+
+
+def recorded_cpu(record):
+    """(CPU seconds, complete) of a run's record, the parts before a resume or a continued fork
+    included; a part stopped before it could record its CPU time (killed) makes the sum a lower
+    bound (complete False). (None, False) when the record holds none."""
+    if record is None or record.get("cpu_time_s") is None:
+        return None, False
+    parts = [part.get("cpu_time_s") for part in record.get("parts", [])]
+    return record["cpu_time_s"] + sum(p for p in parts if p is not None), all(p is not None for p in parts)
+
+
+def fork_continued_from(record, run_dir):
+    """The fork file a run continued from, or None for a run from the start: its own (fork
+    read), or for a run resumed from a checkpoint its first part's, as that part's record keeps
+    it or, for records written before parts kept it, as that part's log names it."""
+    variables = record.get("variables", {})
+    if variables.get("fork") != "resume":
+        return variables.get("fork_file") if variables.get("fork") == "read" else None
+    first = (record.get("parts") or [{}])[0]
+    if "fork" in first:
+        return first.get("fork_file") if first["fork"] == "read" else None
+    try:
+        with open(os.path.join(run_dir, first.get("log", "log.liggghts.1")), errors="replace") as f:
+            for line in f:
+                if line.startswith("in.sorter: continuing from the fork "):
+                    return line.split()[5]
+    except FileNotFoundError:
+        pass
+    return None
+

@@ -15,6 +15,8 @@ import numpy as np
 
 from scipy.stats import binomtest, fisher_exact, ks_2samp
 
+from sorter_cases.records import recorded_cpu
+
 from .scoring import first_crossings, sorting_quality, wilson_interval
 from .tables import InputError, read_table
 
@@ -87,14 +89,8 @@ def outcomes(run_dir):
 
 
 def run_cpu(run_dir):
-    """(CPU seconds, complete) of a run, the parts before a resume included; a part killed
-    before it could record its CPU time makes the sum a lower bound (complete False). (None,
-    False) when the record has none."""
-    record = run_record(run_dir) or {}
-    if record.get("cpu_time_s") is None:
-        return None, False
-    parts = [part.get("cpu_time_s") for part in record.get("parts", [])]
-    return record["cpu_time_s"] + sum(p for p in parts if p is not None), all(p is not None for p in parts)
+    """(CPU seconds, complete) of a run (records.recorded_cpu)."""
+    return recorded_cpu(run_record(run_dir))
 
 
 def finished(run_dir):

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sorter_cases.catalogue import VARIATIONS, table2_factors
-from sorter_cases.records import read_run_record
+from sorter_cases.records import fork_continued_from, read_run_record, recorded_cpu
 
 from . import scoring
 from .tables import InputError, read_table
@@ -75,15 +75,19 @@ def spreads(deviations):
 
 
 def cpu_of(run_dir):
-    """CPU seconds of a run-case run, or None when it has no finished record."""
+    """CPU seconds of a run-case run with every part it ran in, or None when it has no finished
+    record or a part's CPU time is unknown (a part killed before it could record it)."""
     record = read_run_record(run_dir)
-    return record.get("cpu_time_s") if record and record["status"] == "finished" else None
+    if record is None or record["status"] != "finished":
+        return None
+    seconds, complete = recorded_cpu(record)
+    return seconds if complete else None
 
 
-def shared_cpu(record):
-    """CPU seconds of what a sorting run continued from and shares with its seed's other runs:
-    the fork, and for a flight stage the ground truth (belt stage) with its fork. None where
-    a part is unknown; 0 for a run from the start."""
+def shared_cpu(record, run_dir):
+    """CPU seconds of what the sorting run in run_dir continued from and shares with its seed's
+    other runs: the fork, and for a flight stage the ground truth (belt stage) with its fork.
+    None where a part is unknown; 0 for a run from the start."""
     parts = []
     belt_stage = record.get("belt_stage")
     if belt_stage:
@@ -91,11 +95,11 @@ def shared_cpu(record):
         if truth is None:  # a cropped recording: its crop.json names the run that recorded it
             return None
         parts.append(cpu_of(belt_stage))
-        variables = truth.get("variables", {})
+        fork_file = fork_continued_from(truth, belt_stage)
     else:
-        variables = record.get("variables", {})
-    if variables.get("fork") == "read":
-        parts.append(cpu_of(os.path.dirname(variables["fork_file"])))
+        fork_file = fork_continued_from(record, run_dir)
+    if fork_file:
+        parts.append(cpu_of(os.path.dirname(fork_file)))
     return None if None in parts else round(sum(parts), 1)
 
 
@@ -148,7 +152,7 @@ def study_rows(results, cases, models, seeds):
                     replay = (record.get("tracker") or {}).get("cpu_time_s", 0.0)
                     if record.get("cpu_time_s") is not None:
                         row["cpu_s"] = round(record["cpu_time_s"] + replay, 1)
-                    row["shared_cpu_s"] = shared_cpu(record)
+                    row["shared_cpu_s"] = shared_cpu(record, run)
                 row["time_iqr_ms"], row["y_iqr_mm"] = spreads(model_deviations(results, case, model, seed))
                 rows.append(row)
     return rows

@@ -522,6 +522,31 @@ class StudyTable(unittest.TestCase):
         self.assertEqual((linescan["status"], linescan["red_ejected_pct"], linescan["cpu_s"], linescan["time_iqr_ms"]),
                          ("failed", "", "", "4.0000"))
 
+    def test_a_resumed_ground_truth_shares_every_part_and_the_fork_its_first_part_read(self):
+        fork = self.run_folder("base-fork", dict(status="finished", cpu_time_s=40.0,
+                                                 parts=[dict(status="interrupted", cpu_time_s=5.0)]))
+        fork_file = os.path.join(fork, "fork.restart")
+        resumed = dict(fork="resume", fork_file="checkpoint.0.restart")
+        truth = self.run_folder("base", dict(status="finished", cpu_time_s=100.0, variables=resumed,
+                                             parts=[dict(status="interrupted", cpu_time_s=30.0, fork="read",
+                                                         fork_file=fork_file, log="log.liggghts.1")]))
+        flight = dict(status="finished", cpu_time_s=10.0, belt_stage=truth)
+        # 100 + 30 (the ground truth's two parts) + 40 + 5 (the fork's two parts), worked out by hand.
+        self.assertEqual(study_table.shared_cpu(flight, None), 175.0)
+        # A record of before parts kept their start: the first part's log names the fork.
+        self.run_folder("base", dict(status="finished", cpu_time_s=100.0, variables=resumed,
+                                     parts=[dict(status="interrupted", cpu_time_s=30.0, log="log.liggghts.1")]),
+                        {"log.liggghts.1": f"in.sorter: phase 3\nin.sorter: continuing from the fork {fork_file} at t = 2.5 s\n"})
+        self.assertEqual(study_table.shared_cpu(flight, None), 175.0)
+        # A part killed before it could record its CPU time: the shared cost is unknown, not a lower bound.
+        self.run_folder("base", dict(status="finished", cpu_time_s=100.0, variables=resumed,
+                                     parts=[dict(status="killed", cpu_time_s=None, fork="read", fork_file=fork_file)]))
+        self.assertIsNone(study_table.shared_cpu(flight, None))
+        # A run from the start shares nothing; a live run from the fork shares the fork.
+        self.assertEqual(study_table.shared_cpu(dict(status="finished", cpu_time_s=10.0, variables={}), None), 0)
+        self.assertEqual(study_table.shared_cpu(dict(status="finished", cpu_time_s=10.0,
+                                                     variables=dict(fork="read", fork_file=fork_file)), None), 45.0)
+
     def test_a_tracking_flight_stage_is_scored_on_its_own_replay(self):
         # The ground truth's crossings of the jets' plane (bar x = 0.075) for bodies 1 and 2,
         # its camera truth and the flight stage's own tracker predictions (TRUTH, TRACKS):
