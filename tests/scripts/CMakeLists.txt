@@ -15,6 +15,7 @@ sorter_script_test(dumps_script test_dumps)
 sorter_script_test(crop_frames_script test_crop_frames)
 sorter_script_test(help_scripts test_help)
 sorter_script_test(progress_script test_progress)
+sorter_script_test(processes_script test_processes)
 sorter_script_test(programs_script test_programs SORTER_TEST_BUILD_DIR=${CMAKE_BINARY_DIR}
                    SORTER_TEST_HAS_LAUNCHER=$<TARGET_EXISTS:sorter-liggghts>)
 sorter_script_test(sweep_tracker_script test_sweep_tracker SORTER_TEST_BUILD_DIR=${CMAKE_BINARY_DIR})
